@@ -1,0 +1,125 @@
+#include "film.h"
+#include <atomic>
+
+namespace pl {
+
+namespace {
+inline void atomicAdd(float& target, float v) { std::atomic_ref<float>(target).fetch_add(v, std::memory_order_relaxed); }
+}
+
+Film::Film(int width, int height, const TechniquePlan* plan, bool techniqueImages)
+    : width_(width), height_(height), plan_(plan), techniqueImages_(techniqueImages && plan) {
+    const size_t n = size_t(width) * height;
+    current_.assign(n * 3, 0.f);
+    sum_.assign(n * 3, 0.0);
+    sumSq_.assign(n * 3, 0.0);
+    slots_ = plan ? plan->slotCount() : 0;
+    counters_ = std::make_unique<Counter[]>(size_t(slots_) + 1);
+    if (techniqueImages_) technique_.assign(size_t(slots_), std::vector<float>(n * 8, 0.f));
+}
+
+void Film::add(const Contribution& c) {
+    const Rgb& u = c.unweighted;
+    Counter& cnt = counters_[size_t(c.slot + 1)];
+    if (!std::isfinite(u.x + u.y + u.z) || !std::isfinite(c.weight)) {
+        bool nan = std::isnan(u.x) || std::isnan(u.y) || std::isnan(u.z) || std::isnan(c.weight);
+        (nan ? cnt.nan : cnt.inf).fetch_add(1, std::memory_order_relaxed);
+        return;
+    }
+    if (u.x < 0.f || u.y < 0.f || u.z < 0.f || c.weight < 0.f) {
+        cnt.negative.fetch_add(1, std::memory_order_relaxed);
+        return;
+    }
+    if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return;
+    const size_t p = size_t(c.y) * width_ + c.x;
+    float* px = &current_[p * 3];
+    atomicAdd(px[0], c.weighted.x);
+    atomicAdd(px[1], c.weighted.y);
+    atomicAdd(px[2], c.weighted.z);
+    if (techniqueImages_ && c.slot >= 0) {
+        float* t = &technique_[c.slot][p * 8];
+        atomicAdd(t[0], c.weighted.x);
+        atomicAdd(t[1], c.weighted.y);
+        atomicAdd(t[2], c.weighted.z);
+        atomicAdd(t[3], u.x);
+        atomicAdd(t[4], u.y);
+        atomicAdd(t[5], u.z);
+        atomicAdd(t[6], c.weight);
+        atomicAdd(t[7], 1.f);
+    }
+}
+
+void Film::endIteration() {
+    for (size_t i = 0; i < current_.size(); ++i) {
+        double v = current_[i];
+        sum_[i] += v;
+        sumSq_[i] += v * v;
+        current_[i] = 0.f;
+    }
+    ++iterations_;
+}
+
+void Film::reset() {
+    std::fill(current_.begin(), current_.end(), 0.f);
+    std::fill(sum_.begin(), sum_.end(), 0.0);
+    std::fill(sumSq_.begin(), sumSq_.end(), 0.0);
+    for (auto& t : technique_) std::fill(t.begin(), t.end(), 0.f);
+    for (int i = 0; i <= slots_; ++i) counters_[i].nan = counters_[i].inf = counters_[i].negative = 0;
+    iterations_ = 0;
+}
+
+Image Film::image() const {
+    Image img(width_, height_);
+    const double inv = iterations_ ? 1.0 / double(iterations_) : 0.0;
+    for (size_t i = 0; i < sum_.size(); ++i) img.rgb[i] = float(sum_[i] * inv);
+    return img;
+}
+
+Image Film::standardError() const {
+    Image img(width_, height_);
+    const double n = double(iterations_);
+    if (n < 2) return img;
+    for (size_t i = 0; i < sum_.size(); ++i) {
+        double mean = sum_[i] / n;
+        double var = std::max(0.0, (sumSq_[i] / n - mean * mean) * n / (n - 1));
+        img.rgb[i] = float(std::sqrt(var / n));
+    }
+    return img;
+}
+
+Image Film::techniqueImage(int slot, TechniqueImage kind) const {
+    Image img(width_, height_);
+    if (!techniqueImages_ || slot < 0 || slot >= slots_) return img;
+    const std::vector<float>& t = technique_[slot];
+    const float inv = iterations_ ? 1.f / float(iterations_) : 0.f;
+    for (size_t p = 0; p < size_t(width_) * height_; ++p) {
+        const float* v = &t[p * 8];
+        for (int c = 0; c < 3; ++c) {
+            switch (kind) {
+            case TechniqueImage::Weighted: img.rgb[p * 3 + c] = v[c] * inv; break;
+            case TechniqueImage::Unweighted: img.rgb[p * 3 + c] = v[3 + c] * inv; break;
+            case TechniqueImage::Weight: img.rgb[p * 3 + c] = v[7] > 0.f ? v[6] / v[7] : 0.f; break;
+            }
+        }
+    }
+    return img;
+}
+
+SampleCounters Film::counters(int slot) const {
+    SampleCounters out;
+    for (int i = 0; i <= slots_; ++i) {
+        if (slot >= 0 && i != slot + 1) continue;
+        out.nan += counters_[i].nan;
+        out.inf += counters_[i].inf;
+        out.negative += counters_[i].negative;
+    }
+    return out;
+}
+
+size_t Film::techniqueBytes() const {
+    size_t b = 0;
+    for (auto& t : technique_) b += t.size() * sizeof(float);
+    return b;
+}
+
+}  // namespace pl

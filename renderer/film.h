@@ -1,0 +1,59 @@
+// The film: progressive accumulation of one sample per pixel per iteration,
+// plus, for every active technique (s,t), its technique images:
+//   weighted   - sum of w f/p (the weighted images sum to the final image),
+//   unweighted - sum of f/p (the technique's own estimate of length-k light),
+//   weight     - mean MIS weight over the samples where the technique had a
+//                non-zero contribution.
+// Contributions of t <= 1 arrive as splats at other pixels; all adds are
+// atomic. Non-finite and negative samples are counted, never written.
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+#include "bpt.h"
+#include "image.h"
+
+namespace pl {
+
+struct SampleCounters {
+    uint64_t nan = 0, inf = 0, negative = 0;
+};
+
+class Film final : public ContributionSink {
+public:
+    // `plan` (may be null) gives the technique slots; technique images only when `techniqueImages`.
+    Film(int width, int height, const TechniquePlan* plan, bool techniqueImages);
+
+    void add(const Contribution& c) override;
+    void endIteration();  // folds this iteration into the running sums (single-threaded)
+    void reset();
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    uint64_t iterations() const { return iterations_; }
+    bool hasTechniqueImages() const { return techniqueImages_; }
+
+    Image image() const;  // mean over iterations
+    // Standard error of the mean per pixel and channel (from per-iteration values).
+    Image standardError() const;
+    enum class TechniqueImage { Weighted, Unweighted, Weight };
+    Image techniqueImage(int slot, TechniqueImage kind) const;
+    SampleCounters counters(int slot) const;  // slot -1: all techniques
+    size_t techniqueBytes() const;
+
+private:
+    int width_, height_;
+    const TechniquePlan* plan_;
+    bool techniqueImages_;
+    uint64_t iterations_ = 0;
+    std::vector<float> current_;       // this iteration, RGB
+    std::vector<double> sum_, sumSq_;  // over iterations, RGB
+    // Per slot: 8 floats per pixel: weighted RGB, unweighted RGB, weight sum, count.
+    std::vector<std::vector<float>> technique_;
+    struct Counter { std::atomic<uint64_t> nan{0}, inf{0}, negative{0}; };
+    std::unique_ptr<Counter[]> counters_;
+    int slots_ = 0;
+};
+
+}  // namespace pl

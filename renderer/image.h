@@ -1,0 +1,30 @@
+// A float RGB image (row 0 = top) and its files: .exr (tinyexr), .hdr and
+// .png (stb; PNG is clamped and sRGB-encoded), .pfm.
+#pragma once
+#include <string>
+#include <vector>
+#include "vecmath.h"
+
+namespace pl {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<float> rgb;  // width * height * 3
+    Image() = default;
+    Image(int w, int h) : width(w), height(h), rgb(size_t(w) * h * 3, 0.f) {}
+    Rgb at(int x, int y) const {
+        const float* p = &rgb[(size_t(y) * width + x) * 3];
+        return {p[0], p[1], p[2]};
+    }
+    void set(int x, int y, const Rgb& c) {
+        float* p = &rgb[(size_t(y) * width + x) * 3];
+        p[0] = c.x; p[1] = c.y; p[2] = c.z;
+    }
+};
+
+// Throws std::runtime_error("FILE: reason") on failure.
+void writeImage(const std::string& path, const Image& img, float exposure = 1.f);
+Image readImage(const std::string& path);  // .exr or .pfm
+float srgbEncode(float linear);
+
+}  // namespace pl

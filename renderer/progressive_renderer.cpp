@@ -1,0 +1,45 @@
+#include "progressive_renderer.h"
+#include <chrono>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+namespace pl {
+
+ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, const RenderSettings& settings, bool techniqueImages,
+                                         int threads)
+    : scene_(scene), integrator_(scene, settings),
+      film_(scene.camera.width(), scene.camera.height(), &integrator_.plan(), techniqueImages),
+      arena_(std::make_unique<tbb::task_arena>(threads > 0 ? threads : int(tbb::task_arena::automatic))) {}
+
+ProgressiveRenderer::~ProgressiveRenderer() = default;
+
+void ProgressiveRenderer::reset() {
+    film_.reset();
+    rays_ = 0;
+    seconds_ = 0;
+}
+
+void ProgressiveRenderer::renderIteration() {
+    auto t0 = std::chrono::steady_clock::now();
+    const int w = scene_.camera.width(), h = scene_.camera.height();
+    const uint64_t sampleIndex = film_.iterations();
+    tbb::enumerable_thread_specific<BidirectionalIntegrator::Scratch> scratch;
+    cancel_ = false;
+    arena_->execute([&] {
+        tbb::parallel_for(tbb::blocked_range<int>(0, h, 4), [&](const tbb::blocked_range<int>& rows) {
+            auto& sc = scratch.local();
+            for (int y = rows.begin(); y < rows.end(); ++y) {
+                if (cancel_.load(std::memory_order_relaxed)) return;
+                for (int x = 0; x < w; ++x) integrator_.sample(x, y, sampleIndex, film_, sc);
+            }
+        });
+    });
+    for (auto& sc : scratch) rays_ += sc.rays;
+    if (cancel_) return;  // the caller resets
+    film_.endIteration();
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace pl

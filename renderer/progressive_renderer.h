@@ -1,0 +1,41 @@
+// Progressive rendering: iteration n traces sample n of every pixel (one eye
+// and one light subpath each), in parallel over rows (oneTBB), then folds the
+// iteration into the film. Results do not depend on the thread count: every
+// random number is keyed by (seed, pixel, sample, dimension).
+#pragma once
+#include <atomic>
+#include <memory>
+#include "bpt.h"
+#include "film.h"
+
+#include <tbb/task_arena.h>
+
+namespace pl {
+
+class ProgressiveRenderer {
+public:
+    ProgressiveRenderer(const Scene& scene, const RenderSettings& settings, bool techniqueImages, int threads = 0);
+    ~ProgressiveRenderer();
+
+    void renderIteration();          // one sample per pixel
+    const Film& film() const { return film_; }
+    Film& film() { return film_; }
+    const BidirectionalIntegrator& integrator() const { return integrator_; }
+    uint64_t rays() const { return rays_; }
+    double seconds() const { return seconds_; }
+    void reset();
+    // Stop request for the iteration in progress (from another thread); the
+    // partial iteration is discarded.
+    void cancel() { cancel_ = true; }
+
+private:
+    const Scene& scene_;
+    BidirectionalIntegrator integrator_;
+    Film film_;
+    std::unique_ptr<tbb::task_arena> arena_;
+    uint64_t rays_ = 0;
+    double seconds_ = 0;
+    std::atomic<bool> cancel_{false};
+};
+
+}  // namespace pl

@@ -1,0 +1,63 @@
+// Warping functions from [0,1)^2 and their densities (solid angle or area).
+#pragma once
+#include "vecmath.h"
+
+namespace pl {
+
+// Cosine-weighted hemisphere about +z: pdf = cos(theta) / pi.
+inline Vec3 sampleCosineHemisphere(float u1, float u2) {
+    float phi = 2.f * kPi * u1;
+    float r = std::sqrt(u2);
+    return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.f, 1.f - u2))};
+}
+inline float pdfCosineHemisphere(float cosTheta) { return std::max(cosTheta, 0.f) * kInvPi; }
+
+// Uniform sphere: pdf = 1 / (4 pi).
+inline Vec3 sampleUniformSphere(float u1, float u2) {
+    float z = 1.f - 2.f * u1;
+    float r = std::sqrt(std::max(0.f, 1.f - z * z));
+    float phi = 2.f * kPi * u2;
+    return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
+// Uniform cone about +z with cos(theta) >= cosMax: pdf = 1 / (2 pi (1 - cosMax)).
+inline Vec3 sampleUniformCone(float u1, float u2, float cosMax) {
+    float cosT = 1.f - u1 * (1.f - cosMax);
+    float sinT = std::sqrt(std::max(0.f, 1.f - cosT * cosT));
+    float phi = 2.f * kPi * u2;
+    return {sinT * std::cos(phi), sinT * std::sin(phi), cosT};
+}
+inline float pdfUniformCone(float cosMax) { return 1.f / (2.f * kPi * (1.f - cosMax)); }
+
+// Phong lobe cos^n(alpha) about +z: pdf = (n+1)/(2 pi) cos^n(alpha).
+inline Vec3 samplePowerCosine(float u1, float u2, float n) {
+    float phi = 2.f * kPi * u1;
+    float cosA = std::pow(u2, 1.f / (n + 1.f));
+    float sinA = std::sqrt(std::max(0.f, 1.f - cosA * cosA));
+    return {sinA * std::cos(phi), sinA * std::sin(phi), cosA};
+}
+inline float pdfPowerCosine(float cosA, float n) {
+    return cosA <= 0.f ? 0.f : (n + 1.f) * (0.5f * kInvPi) * std::pow(cosA, n);
+}
+
+// Uniform point on a triangle (barycentrics b1, b2); pdf = 1 / area.
+inline Vec2 sampleUniformTriangle(float u1, float u2) {
+    float su = std::sqrt(u1);
+    return {1.f - su, u2 * su};
+}
+
+// Concentric map to the unit disk; pdf = 1 / pi.
+inline Vec2 sampleConcentricDisk(float u1, float u2) {
+    float a = 2.f * u1 - 1.f, b = 2.f * u2 - 1.f;
+    if (a == 0.f && b == 0.f) return {0.f, 0.f};
+    float r, phi;
+    if (a * a > b * b) { r = a; phi = (kPi / 4.f) * (b / a); }
+    else { r = b; phi = (kPi / 2.f) - (kPi / 4.f) * (a / b); }
+    return {r * std::cos(phi), r * std::sin(phi)};
+}
+
+// Solid angle density at x -> area density at y: p_A = p_w |cos theta_y| / d^2.
+inline float pdfWtoA(float pdfW, float dist, float cosThere) { return pdfW * std::abs(cosThere) / (dist * dist); }
+inline float pdfAtoW(float pdfA, float dist, float cosThere) { return pdfA * (dist * dist) / std::abs(cosThere); }
+
+}  // namespace pl

@@ -1,0 +1,334 @@
+#include "scene.h"
+#include <embree3/rtcore.h>
+#include <stdexcept>
+
+namespace pl {
+
+struct Scene::Embree {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    std::vector<int> geomKind;   // 0 mesh, 1 spheres
+    std::vector<int> geomIndex;  // index into meshes (kind 0)
+    ~Embree() {
+        if (scene) rtcReleaseScene(scene);
+        if (device) rtcReleaseDevice(device);
+    }
+};
+
+Scene::Scene() = default;
+Scene::~Scene() = default;
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+
+Rgb Texture::lookup(const Vec2& uv) const {
+    if (width == 0 || height == 0) return Rgb(1.f);
+    float x = (uv.x - std::floor(uv.x)) * width - 0.5f, y = (uv.y - std::floor(uv.y)) * height - 0.5f;
+    int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+    float fx = x - x0, fy = y - y0;
+    auto at = [&](int i, int j) {
+        i = ((i % width) + width) % width;
+        j = ((j % height) + height) % height;
+        return texels[size_t(j) * width + i];
+    };
+    return (at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx) * (1 - fy) + (at(x0, y0 + 1) * (1 - fx) + at(x0 + 1, y0 + 1) * fx) * fy;
+}
+
+Rgb Scene::diffuseAlbedo(const Material& m, const Vec2& uv) const {
+    if (m.diffuseTexture < 0) return m.diffuse;
+    return m.diffuse * textures[m.diffuseTexture].lookup(uv);
+}
+
+size_t Scene::triangleCount() const {
+    size_t n = 0;
+    for (auto& m : meshes) n += m.triangles.size();
+    return n;
+}
+
+namespace {
+
+// Ray-sphere in double precision (robust for large spheres and origins inside).
+void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
+    const Sphere& s = spheres[args->primID];
+    RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+    RTCRay& ray = rh->ray;
+    glm::dvec3 o(ray.org_x, ray.org_y, ray.org_z), d(ray.dir_x, ray.dir_y, ray.dir_z), c(s.center);
+    glm::dvec3 oc = o - c;
+    double a = glm::dot(d, d), b = glm::dot(oc, d), cc = glm::dot(oc, oc) - double(s.radius) * s.radius;
+    double disc = b * b - a * cc;
+    if (disc < 0) return;
+    double sq = std::sqrt(disc);
+    double t0 = (-b - sq) / a, t1 = (-b + sq) / a;
+    double t = t0 > ray.tnear ? t0 : t1;
+    if (t <= ray.tnear || t >= ray.tfar) return;
+    ray.tfar = float(t);
+    glm::dvec3 n = glm::normalize(o + d * t - c);
+    rh->hit.Ng_x = float(n.x);
+    rh->hit.Ng_y = float(n.y);
+    rh->hit.Ng_z = float(n.z);
+    rh->hit.u = rh->hit.v = 0.f;
+    rh->hit.primID = args->primID;
+    rh->hit.geomID = args->geomID;
+    rh->hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+}
+
+void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
+    if (!args->valid[0]) return;
+    auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
+    const Sphere& s = spheres[args->primID];
+    RTCRay* ray = reinterpret_cast<RTCRay*>(args->ray);
+    glm::dvec3 o(ray->org_x, ray->org_y, ray->org_z), d(ray->dir_x, ray->dir_y, ray->dir_z), c(s.center);
+    glm::dvec3 oc = o - c;
+    double a = glm::dot(d, d), b = glm::dot(oc, d), cc = glm::dot(oc, oc) - double(s.radius) * s.radius;
+    double disc = b * b - a * cc;
+    if (disc < 0) return;
+    double sq = std::sqrt(disc);
+    double t0 = (-b - sq) / a, t1 = (-b + sq) / a;
+    if ((t0 > ray->tnear && t0 < ray->tfar) || (t1 > ray->tnear && t1 < ray->tfar)) ray->tfar = -INFINITY;
+}
+
+void sphereBounds(const RTCBoundsFunctionArguments* args) {
+    auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
+    const Sphere& s = spheres[args->primID];
+    RTCBounds* b = args->bounds_o;
+    b->lower_x = s.center.x - s.radius;
+    b->lower_y = s.center.y - s.radius;
+    b->lower_z = s.center.z - s.radius;
+    b->upper_x = s.center.x + s.radius;
+    b->upper_y = s.center.y + s.radius;
+    b->upper_z = s.center.z + s.radius;
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
+
+void Scene::commit() {
+    // Area lights from emissive geometry (one light per triangle / sphere).
+    std::vector<Light> area;
+    for (const Light& l : lights)
+        if (!l.isArea()) area.push_back(l);
+    lights = std::move(area);
+    triangleLight_.assign(meshes.size(), {});
+    sphereLight_.assign(spheres.size(), -1);
+    Vec3 lo(INFINITY), hi(-INFINITY);
+    for (size_t mi = 0; mi < meshes.size(); ++mi) {
+        const Mesh& m = meshes[mi];
+        if (m.material < 0 || size_t(m.material) >= materials.size())
+            throw std::runtime_error("mesh " + std::to_string(mi) + " has no valid material");
+        for (const Vec3& p : m.positions) {
+            if (!finite(p)) throw std::runtime_error("mesh " + std::to_string(mi) + " has a non-finite vertex");
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        for (const auto& t : m.triangles)
+            if (t.x >= m.positions.size() || t.y >= m.positions.size() || t.z >= m.positions.size())
+                throw std::runtime_error("mesh " + std::to_string(mi) + " has a vertex index out of range");
+        if (!m.normals.empty() && m.normals.size() != m.positions.size())
+            throw std::runtime_error("mesh " + std::to_string(mi) + " has normals for only some vertices");
+        if (!m.uvs.empty() && m.uvs.size() != m.positions.size())
+            throw std::runtime_error("mesh " + std::to_string(mi) + " has texture coordinates for only some vertices");
+        if (maxComponent(m.emission) > 0.f) {
+            triangleLight_[mi].assign(m.triangles.size(), -1);
+            for (size_t ti = 0; ti < m.triangles.size(); ++ti) {
+                const auto& t = m.triangles[ti];
+                Light l;
+                l.type = LightType::Triangle;
+                l.emission = m.emission;
+                l.p0 = m.positions[t.x];
+                l.e1 = m.positions[t.y] - l.p0;
+                l.e2 = m.positions[t.z] - l.p0;
+                Vec3 c = glm::cross(l.e1, l.e2);
+                float len = glm::length(c);
+                if (!(len > 0.f)) continue;  // degenerate emitter: never hit, never sampled
+                l.normal = c / len;
+                l.area = 0.5f * len;
+                l.meshId = int(mi);
+                l.primId = int(ti);
+                triangleLight_[mi][ti] = int(lights.size());
+                lights.push_back(l);
+            }
+        }
+    }
+    for (size_t si = 0; si < spheres.size(); ++si) {
+        const Sphere& s = spheres[si];
+        if (s.material < 0 || size_t(s.material) >= materials.size())
+            throw std::runtime_error("sphere " + std::to_string(si) + " has no valid material");
+        if (!finite(s.center) || !(s.radius > 0.f) || !std::isfinite(s.radius))
+            throw std::runtime_error("sphere " + std::to_string(si) + " has an invalid centre or radius");
+        lo = glm::min(lo, s.center - Vec3(s.radius));
+        hi = glm::max(hi, s.center + Vec3(s.radius));
+        if (maxComponent(s.emission) > 0.f) {
+            Light l;
+            l.type = LightType::Sphere;
+            l.emission = s.emission;
+            l.center = s.center;
+            l.radius = s.radius;
+            l.inward = s.inward;
+            l.meshId = -1;
+            l.primId = int(si);
+            sphereLight_[si] = int(lights.size());
+            lights.push_back(l);
+        }
+    }
+    for (const Light& l : lights)
+        if (l.type == LightType::Point) {
+            lo = glm::min(lo, l.position);
+            hi = glm::max(hi, l.position);
+        }
+    if (!(lo.x <= hi.x)) lo = hi = Vec3(0.f);
+    bounds_.center = 0.5f * (lo + hi);
+    bounds_.radius = std::max(0.5f * glm::length(hi - lo), 1e-6f) * 1.01f;
+    rayEpsilon_ = 1e-5f * bounds_.radius;
+
+    environment_ = -1;
+    for (size_t i = 0; i < lights.size(); ++i)
+        if (lights[i].type == LightType::Environment) environment_ = int(i);
+
+    // Light selection proportional to power.
+    lightPick_.assign(lights.size(), 0.f);
+    lightCdf_.assign(lights.size() + 1, 0.f);
+    double total = 0;
+    for (const Light& l : lights) total += std::max(0.f, l.power(bounds_));
+    if (lights.empty() || !(total > 0)) throw std::runtime_error("the scene has no light (nothing emits)");
+    double acc = 0;
+    for (size_t i = 0; i < lights.size(); ++i) {
+        lightPick_[i] = float(std::max(0.f, lights[i].power(bounds_)) / total);
+        acc += lightPick_[i];
+        lightCdf_[i + 1] = float(acc);
+    }
+    lightCdf_.back() = 1.f;
+
+    // Embree BVH.
+    embree_ = std::make_unique<Embree>();
+    embree_->device = rtcNewDevice(nullptr);
+    embree_->scene = rtcNewScene(embree_->device);
+    rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_HIGH);
+    for (size_t mi = 0; mi < meshes.size(); ++mi) {
+        const Mesh& m = meshes[mi];
+        if (m.triangles.empty()) continue;
+        RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.positions.data(), 0,
+                                   sizeof(Vec3), m.positions.size());
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.triangles.data(), 0,
+                                   sizeof(glm::uvec3), m.triangles.size());
+        rtcCommitGeometry(g);
+        unsigned id = rtcAttachGeometry(embree_->scene, g);
+        rtcReleaseGeometry(g);
+        if (embree_->geomKind.size() <= id) embree_->geomKind.resize(id + 1), embree_->geomIndex.resize(id + 1);
+        embree_->geomKind[id] = 0;
+        embree_->geomIndex[id] = int(mi);
+    }
+    if (!spheres.empty()) {
+        RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(g, unsigned(spheres.size()));
+        rtcSetGeometryUserData(g, spheres.data());
+        rtcSetGeometryBoundsFunction(g, sphereBounds, nullptr);
+        rtcSetGeometryIntersectFunction(g, sphereIntersect);
+        rtcSetGeometryOccludedFunction(g, sphereOccluded);
+        rtcCommitGeometry(g);
+        unsigned id = rtcAttachGeometry(embree_->scene, g);
+        rtcReleaseGeometry(g);
+        if (embree_->geomKind.size() <= id) embree_->geomKind.resize(id + 1), embree_->geomIndex.resize(id + 1);
+        embree_->geomKind[id] = 1;
+        embree_->geomIndex[id] = -1;
+    }
+    rtcCommitScene(embree_->scene);
+    if (rtcGetDeviceError(embree_->device) != RTC_ERROR_NONE) throw std::runtime_error("Embree failed to build the scene");
+    if (camera.width() <= 0 || camera.height() <= 0) throw std::runtime_error("the camera has no image size");
+}
+
+bool Scene::intersect(const Vec3& o, const Vec3& d, float tMax, Hit& hit) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh;
+    rh.ray.org_x = o.x; rh.ray.org_y = o.y; rh.ray.org_z = o.z;
+    rh.ray.dir_x = d.x; rh.ray.dir_y = d.y; rh.ray.dir_z = d.z;
+    rh.ray.tnear = 0.f;
+    rh.ray.tfar = tMax;
+    rh.ray.mask = ~0u;
+    rh.ray.flags = 0;
+    rh.ray.time = 0.f;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(embree_->scene, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    hit.t = rh.ray.tfar;
+    hit.p = o + d * hit.t;
+    hit.geomId = int(rh.hit.geomID);
+    hit.primId = int(rh.hit.primID);
+    hit.light = -1;
+    if (embree_->geomKind[rh.hit.geomID] == 1) {
+        const Sphere& s = spheres[rh.hit.primID];
+        Vec3 n = glm::normalize(hit.p - s.center);
+        if (s.inward) n = -n;
+        hit.ng = hit.ns = n;
+        hit.p = s.center + (hit.p - s.center) * (s.radius / glm::length(hit.p - s.center));
+        hit.uv = Vec2(0.f);
+        hit.material = s.material;
+        if (maxComponent(s.emission) > 0.f) hit.light = sphereLight_[rh.hit.primID];
+        return true;
+    }
+    const int mi = embree_->geomIndex[rh.hit.geomID];
+    const Mesh& m = meshes[mi];
+    const glm::uvec3& tri = m.triangles[rh.hit.primID];
+    float u = rh.hit.u, v = rh.hit.v, w = 1.f - u - v;
+    const Vec3 &a = m.positions[tri.x], &b = m.positions[tri.y], &c = m.positions[tri.z];
+    hit.p = w * a + u * b + v * c;  // barycentric point: more accurate than o + t d
+    hit.ng = glm::normalize(glm::cross(b - a, c - a));
+    if (!m.normals.empty()) {
+        Vec3 ns = w * m.normals[tri.x] + u * m.normals[tri.y] + v * m.normals[tri.z];
+        float len = glm::length(ns);
+        hit.ns = len > 0.f ? ns / len : hit.ng;
+        if (glm::dot(hit.ns, hit.ng) < 0.f) hit.ns = -hit.ns;
+    } else {
+        hit.ns = hit.ng;
+    }
+    hit.uv = m.uvs.empty() ? Vec2(u, v) : w * m.uvs[tri.x] + u * m.uvs[tri.y] + v * m.uvs[tri.z];
+    hit.material = m.material;
+    if (maxComponent(m.emission) > 0.f) hit.light = triangleLight_[mi][rh.hit.primID];
+    return true;
+}
+
+bool Scene::occluded(const Vec3& o, const Vec3& d, float tMax) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRay ray;
+    ray.org_x = o.x; ray.org_y = o.y; ray.org_z = o.z;
+    ray.dir_x = d.x; ray.dir_y = d.y; ray.dir_z = d.z;
+    ray.tnear = 0.f;
+    ray.tfar = tMax;
+    ray.mask = ~0u;
+    ray.flags = 0;
+    ray.time = 0.f;
+    rtcOccluded1(embree_->scene, &ctx, &ray);
+    return ray.tfar < 0.f;
+}
+
+Vec3 Scene::offsetOrigin(const Vec3& p, const Vec3& ng, const Vec3& dir) const {
+    float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
+    float eps = rayEpsilon_ + 4e-7f * m;
+    return p + (glm::dot(dir, ng) >= 0.f ? ng : -ng) * eps;
+}
+
+bool Scene::visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const {
+    Vec3 d = b - a;
+    Vec3 oa = offsetOrigin(a, na, d);
+    Vec3 ob = offsetOrigin(b, nb, -d);
+    Vec3 seg = ob - oa;
+    float len = glm::length(seg);
+    if (!(len > 0.f)) return true;
+    return !occluded(oa, seg / len, len);
+}
+
+int Scene::pickLight(float u, float& prob) const {
+    auto it = std::upper_bound(lightCdf_.begin(), lightCdf_.end(), u);
+    int i = std::clamp(int(it - lightCdf_.begin()) - 1, 0, int(lights.size()) - 1);
+    while (lightPick_[i] == 0.f && i > 0) --i;
+    prob = lightPick_[i];
+    return i;
+}
+
+}  // namespace pl

@@ -1,0 +1,92 @@
+// The renderer's scene: triangle meshes and analytic spheres (Embree for
+// every ray query), materials, lights and the camera. Built by scenes/ (code
+// or glTF); call commit() once before rendering.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+#include <glm/gtc/type_precision.hpp>
+#include "camera.h"
+#include "light.h"
+#include "material.h"
+
+namespace pl {
+
+struct Texture {
+    int width = 0, height = 0;
+    std::vector<Rgb> texels;  // linear RGB, row 0 = top (v = 0)
+    Rgb lookup(const Vec2& uv) const;  // bilinear, repeat
+};
+
+struct Mesh {
+    std::vector<Vec3> positions;
+    std::vector<Vec3> normals;  // optional shading normals, per vertex
+    std::vector<Vec2> uvs;      // optional
+    std::vector<glm::uvec3> triangles;
+    int material = 0;
+    Rgb emission{0.f};  // > 0: every triangle is a one-sided area light (front = CCW)
+};
+
+struct Sphere {
+    Vec3 center{0.f};
+    float radius = 1.f;
+    int material = 0;
+    bool inward = false;  // normals point inside (a furnace)
+    Rgb emission{0.f};
+};
+
+struct Hit {
+    float t = 0.f;
+    Vec3 p{0.f}, ng{0.f}, ns{0.f};  // ng, ns: outward (front) normals
+    Vec2 uv{0.f};
+    int material = -1;
+    int light = -1;  // index in Scene::lights when the surface emits
+    int geomId = -1, primId = -1;
+};
+
+class Scene {
+public:
+    Scene();
+    ~Scene();
+    Scene(Scene&&) noexcept;
+    Scene& operator=(Scene&&) noexcept;
+    Scene(const Scene&) = delete;
+
+    std::string name, description;
+    std::vector<Material> materials;
+    std::vector<Mesh> meshes;
+    std::vector<Sphere> spheres;
+    std::vector<Light> lights;  // point / directional / environment; area lights are added by commit()
+    std::vector<Texture> textures;
+    Camera camera;
+
+    // Builds area lights from emissive geometry, bounds, light selection and the BVH.
+    // Throws std::runtime_error on an invalid scene (no light, bad indices).
+    void commit();
+
+    bool intersect(const Vec3& origin, const Vec3& dir, float tMax, Hit& hit) const;
+    bool occluded(const Vec3& origin, const Vec3& dir, float tMax) const;
+    // Visibility between two surface points, with self-intersection offsets along their normals.
+    bool visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const;
+    Vec3 offsetOrigin(const Vec3& p, const Vec3& ng, const Vec3& dir) const;
+
+    const BoundingSphere& bounds() const { return bounds_; }
+    int environmentLight() const { return environment_; }
+    // Light selection by power (discrete density).
+    int pickLight(float u, float& prob) const;
+    float lightPickProb(int light) const { return lightPick_[light]; }
+    Rgb diffuseAlbedo(const Material& m, const Vec2& uv) const;
+    size_t triangleCount() const;
+
+private:
+    struct Embree;
+    std::unique_ptr<Embree> embree_;
+    BoundingSphere bounds_;
+    int environment_ = -1;
+    std::vector<float> lightPick_, lightCdf_;
+    std::vector<std::vector<int>> triangleLight_;  // [mesh][triangle] -> light or -1
+    std::vector<int> sphereLight_;
+    float rayEpsilon_ = 1e-4f;
+};
+
+}  // namespace pl

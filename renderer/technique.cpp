@@ -1,0 +1,155 @@
+#include "technique.h"
+#include <sstream>
+#include <stdexcept>
+#include "scene.h"
+
+namespace pl {
+
+std::string techniqueName(const Technique& st) {
+    return "k" + std::to_string(st.k()) + " (s=" + std::to_string(st.s) + ",t=" + std::to_string(st.t) + ")";
+}
+
+TechniqueMask TechniqueMask::all(int maxLength) {
+    TechniqueMask m;
+    m.maxLength_ = maxLength;
+    m.bits_.assign(size_t(maxLength + 2) * (maxLength + 2), 1);
+    return m;
+}
+
+bool TechniqueMask::enabled(int s, int t) const {
+    if (bits_.empty()) return true;
+    if (s < 0 || t < 0 || s > maxLength_ + 1 || t > maxLength_ + 1) return false;
+    return bits_[index(s, t)] != 0;
+}
+
+void TechniqueMask::set(int s, int t, bool on) {
+    if (s >= 0 && t >= 0 && s <= maxLength_ + 1 && t <= maxLength_ + 1) bits_[index(s, t)] = on;
+}
+
+bool TechniqueMask::isAll() const {
+    for (int k = 1; k <= maxLength_; ++k)
+        for (int s = 0; s <= k + 1; ++s)
+            if (!enabled(s, k + 1 - s)) return false;
+    return true;
+}
+
+TechniqueMask TechniqueMask::parse(const std::string& list, int maxLength) {
+    TechniqueMask m = all(maxLength);
+    std::fill(m.bits_.begin(), m.bits_.end(), 0);
+    std::stringstream ss(list);
+    std::string item;
+    bool any = false;
+    auto number = [&](const std::string& text, size_t& pos) {
+        size_t start = pos;
+        while (pos < text.size() && std::isdigit(static_cast<unsigned char>(text[pos]))) ++pos;
+        if (pos == start) throw std::invalid_argument("bad technique '" + text + "': expected a number");
+        return std::stoi(text.substr(start, pos - start));
+    };
+    while (std::getline(ss, item, ',')) {
+        item.erase(0, item.find_first_not_of(" \t"));
+        item.erase(item.find_last_not_of(" \t") + 1);
+        if (item.empty()) continue;
+        bool on = true;
+        std::string body = item;
+        if (body[0] == '-') { on = false; body = body.substr(1); }
+        if (!any && on == false) std::fill(m.bits_.begin(), m.bits_.end(), 1);  // "-s0" alone means all but s0
+        any = true;
+        int s = -1, t = -1, k = -1;
+        if (body == "all") {
+            for (int kk = 1; kk <= maxLength; ++kk)
+                for (int ss2 = 0; ss2 <= kk + 1; ++ss2) m.set(ss2, kk + 1 - ss2, on);
+            continue;
+        }
+        if (body == "none") {
+            std::fill(m.bits_.begin(), m.bits_.end(), 0);
+            continue;
+        }
+        size_t pos = 0;
+        while (pos < body.size()) {
+            char c = body[pos++];
+            if (c == 's') s = number(body, pos);
+            else if (c == 't') t = number(body, pos);
+            else if (c == 'k') k = number(body, pos);
+            else throw std::invalid_argument("bad technique '" + item + "': use all, none, sN, tN, kN or sNtM");
+        }
+        for (int kk = 1; kk <= maxLength; ++kk)
+            for (int ss2 = 0; ss2 <= kk + 1; ++ss2) {
+                int tt = kk + 1 - ss2;
+                if ((s < 0 || s == ss2) && (t < 0 || t == tt) && (k < 0 || k == kk)) m.set(ss2, tt, on);
+            }
+    }
+    if (!any) throw std::invalid_argument("empty technique list");
+    return m;
+}
+
+int TechniquePlan::index(int s, int t) const {
+    int k = s + t - 1;
+    // rows k = 1..K hold k + 2 entries: offset of row k is sum_{j=1}^{k-1} (j + 2)
+    return (k - 1) * (k + 4) / 2 + s;
+}
+
+bool TechniquePlan::active(int s, int t) const {
+    int k = s + t - 1;
+    if (k < 1 || k > maxLength_ || s < 0 || t < 0) return false;
+    const TechniqueInfo& i = infos_[index(s, t)];
+    return i.possible && i.enabled;
+}
+
+TechniquePlan::TechniquePlan(const Scene& scene, int maxLength, const TechniqueMask& mask) : maxLength_(maxLength) {
+    bool hittableLight = false, connectableLight = false, onlyDirectional = true;
+    for (const Light& l : scene.lights) {
+        if (!l.isDelta()) hittableLight = true;
+        if (l.type != LightType::Directional) onlyDirectional = false;
+        connectableLight = true;
+    }
+    bool nonSpecular = false;
+    for (const Material& m : scene.materials)
+        if (!m.isSpecular() && !m.isBlack()) nonSpecular = true;
+    pinhole_ = scene.camera.isPinhole();
+
+    for (int k = 1; k <= maxLength; ++k)
+        for (int s = 0; s <= k + 1; ++s) {
+            TechniqueInfo info;
+            info.st = {s, k + 1 - s};
+            int t = info.st.t;
+            if (s == 0 && !hittableLight) {
+                info.possible = false;
+                info.reason = "s=0 needs an eye subpath to hit a light, but every light is a delta (point/directional)";
+            } else if (t == 0 && pinhole_) {
+                info.possible = false;
+                info.reason = "t=0 needs a light subpath to hit the lens, but the camera is a pinhole";
+            } else if (s == 1 && t == 1 && onlyDirectional) {
+                info.possible = false;
+                info.reason = "s=1,t=1 would connect a directional light to the camera: both ends are deltas";
+            } else if (!nonSpecular && ((s >= 2 && t >= 1) || (s >= 1 && t >= 2))) {
+                info.possible = false;
+                info.reason = "the connection needs a non-specular surface vertex, but every surface is purely specular";
+            } else if (!connectableLight && s >= 1) {
+                info.possible = false;
+                info.reason = "no light to sample";
+            }
+            info.enabled = mask.enabled(s, t);
+            if (info.possible && !info.enabled) fullMask_ = false;
+            infos_.push_back(info);
+        }
+    // Longest subpaths any active technique needs.
+    for (TechniqueInfo& info : infos_)
+        if (info.possible && info.enabled) {
+            info.slot = slots_++;
+            slotTechniques_.push_back(info.st);
+            maxS_ = std::max(maxS_, info.st.s);
+            maxT_ = std::max(maxT_, info.st.t);
+        }
+}
+
+std::vector<int> TechniquePlan::uncoveredLengths() const {
+    std::vector<int> out;
+    for (int k = 1; k <= maxLength_; ++k) {
+        bool any = false;
+        for (int s = 0; s <= k + 1; ++s) any = any || active(s, k + 1 - s);
+        if (!any) out.push_back(k);
+    }
+    return out;
+}
+
+}  // namespace pl

@@ -1,0 +1,78 @@
+// Sampling techniques (s,t) of bidirectional path tracing: s light-subpath
+// vertices, t eye-subpath vertices, one connecting segment, path length
+// k = s + t - 1; k + 2 techniques for each length k (s = 0 .. k+1).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace pl {
+
+class Scene;
+
+struct Technique {
+    int s = 0, t = 0;
+    int k() const { return s + t - 1; }
+    bool operator==(const Technique& o) const { return s == o.s && t == o.t; }
+};
+std::string techniqueName(const Technique& st);  // "k2 (s=1,t=2)"
+
+// Which techniques the user switched on. Syntax of parse(): comma separated
+// items, each optionally prefixed by '-' (remove): all, none, sN, tN, kN,
+// sNtM (e.g. "all,-s0t3" or "s0,s1" for path tracing's techniques).
+class TechniqueMask {
+public:
+    TechniqueMask() = default;
+    static TechniqueMask all(int maxLength);
+    // Throws std::invalid_argument with a one-line message on a bad list.
+    static TechniqueMask parse(const std::string& list, int maxLength);
+    bool enabled(int s, int t) const;
+    void set(int s, int t, bool on);
+    bool isAll() const;
+    int maxLength() const { return maxLength_; }
+
+private:
+    int index(int s, int t) const { return s * (maxLength_ + 2) + t; }
+    int maxLength_ = 0;
+    std::vector<unsigned char> bits_;
+};
+
+// Techniques a scene makes possible, and why the others are left out
+// (notation.md): s = 0 with delta lights only, t = 0 with a pinhole, any
+// technique that must connect at a purely specular vertex in a scene with
+// only specular surfaces, a directional light connected straight to the camera.
+struct TechniqueInfo {
+    Technique st;
+    bool possible = true;
+    bool enabled = true;
+    std::string reason;  // why impossible
+    int slot = -1;       // index of its technique buffers, -1 when none
+};
+
+class TechniquePlan {
+public:
+    TechniquePlan() = default;
+    TechniquePlan(const Scene& scene, int maxLength, const TechniqueMask& mask);
+
+    int maxLength() const { return maxLength_; }
+    const std::vector<TechniqueInfo>& all() const { return infos_; }  // k = 1..K, s = 0..k+1
+    const TechniqueInfo& info(int s, int t) const { return infos_[index(s, t)]; }
+    bool active(int s, int t) const;  // possible and enabled
+    int slot(int s, int t) const { return infos_[index(s, t)].slot; }
+    int slotCount() const { return slots_; }
+    const Technique& slotTechnique(int slot) const { return slotTechniques_[slot]; }
+    bool fullMask() const { return fullMask_; }  // every possible technique enabled
+    int maxLightVertices() const { return maxS_; }
+    int maxEyeVertices() const { return maxT_; }
+    // Path lengths with no active technique (their light is missing: bias).
+    std::vector<int> uncoveredLengths() const;
+    bool pinhole() const { return pinhole_; }
+
+private:
+    int index(int s, int t) const;
+    int maxLength_ = 0, slots_ = 0, maxS_ = 0, maxT_ = 0;
+    bool fullMask_ = true, pinhole_ = true;
+    std::vector<TechniqueInfo> infos_;
+    std::vector<Technique> slotTechniques_;
+};
+
+}  // namespace pl

@@ -1,0 +1,20 @@
+# Every tests/test_*.cpp is its own GoogleTest binary; tests/test_viz_*.cpp
+# also link viz/ (headless OpenGL). Keep each binary small and optimised.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB PATHLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${PATHLAB_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  if(name MATCHES "^test_viz_" AND NOT TARGET pathlab_viz)
+    continue()
+  endif()
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE pathlab_scenes pathlab_renderer GTest::gtest GTest::gtest_main)
+  if(name MATCHES "^test_viz_")
+    target_link_libraries(${name} PRIVATE pathlab_viz)
+  endif()
+  target_compile_definitions(${name} PRIVATE PATHLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PATHLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endforeach()
+# Command-line behaviour (exit codes, one-line errors) is tested by a script.
+add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:pathlab>)

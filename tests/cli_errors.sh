@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Bad input gets one line on stderr and exit code 2, never a crash.
+set -u
+PL="$1"
+fail=0
+expect() {  # expect CODE PATTERN -- args...
+    local code="$1" pattern="$2"; shift 3
+    local err rc
+    err=$("$PL" "$@" 2>&1 >/dev/null); rc=$?
+    local lines; lines=$(printf '%s' "$err" | grep -c '')
+    if [ "$rc" != "$code" ] || ! printf '%s' "$err" | grep -q -- "$pattern" || [ "$lines" -gt 1 ]; then
+        echo "FAIL: pathlab $* -> rc=$rc (want $code), stderr: $err"; fail=1
+    else
+        echo "ok: pathlab $* -> $rc: $err"
+    fi
+}
+tmp=$(mktemp -d)
+expect 2 "unknown scene" -- render --scene no-such-scene --spp 1
+expect 2 "algo" -- render --algo foo
+expect 2 "mis" -- render --mis nope
+expect 2 "size" -- render --size 12by3
+expect 2 "technique" -- render --techniques s0x --scene furnace
+expect 2 "spp" -- render --spp -3
+expect 2 "cannot write" -- render --scene furnace --spp 1 --out /nonexistent-dir/x.exr
+expect 2 "unknown image format" -- render --scene furnace --spp 1 --out "$tmp/x.bmp"
+expect 2 "albedo" -- render --scene "furnace:albedo=2" --spp 1
+expect 2 "unknown parameter" -- render --scene "furnace:colour=2" --spp 1
+expect 2 "outside" -- inspect --scene furnace --pixel 999,0
+expect 2 "pixel" -- inspect --scene furnace --pixel abc
+expect 2 "missing.gltf" -- render --scene "$tmp/missing.gltf" --spp 1
+rm -rf "$tmp"
+exit $fail
