@@ -62,7 +62,9 @@ VertexRecord makeRecord(const PathVertex& v, char side, int index) {
     return r;
 }
 
-// Recursive update of dVCM / dVC at a new vertex (Georgiev 2012, in area measure):
+// Recursive update of dVCM / dVC at a new vertex (Georgiev 2012, in area measure).
+// g converts a solid-angle density at this vertex into area density at the
+// previous one; it is computed exactly as the explicit weights' pdfRev is.
 //   dVCM_i = Mis(m_i / p_i)                                 (0 after a specular vertex)
 //   dVC_i  = Mis(g_i / p_i) (dVCM_{i-1} + dVC_{i-1} Mis(prev_rev))   (no dVCM_{i-1} after specular)
 // p_i: this vertex's forward area density, g_i: |cos| at the previous vertex / d^2
@@ -124,6 +126,7 @@ void BidirectionalIntegrator::finish(Connection& c, ContributionSink& sink, Path
             r.pdfs = techniqueDensities(c.dens);
             r.pL = c.dens.pL;
             r.pE = c.dens.pE;
+            r.densities = c.dens;
         }
         if (rec && c.st.t >= 2 && c.visible) rec->pixelSum += out.weighted;
     }
@@ -176,7 +179,8 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
 
     Rgb beta = e.energy / (pick * e.emissionPdfW);
     Vec3 dir = e.direction;
-    Vec3 origin = light.isArea() ? scene_.offsetOrigin(e.position, e.normal, dir) : e.position;
+    Vec3 origin = e.position;
+    float tMin = light.isArea() ? scene_.rayEpsilon(origin) : 0.f;
     float prevPdfW = e.emissionPdfW / e.emissionPosPdf;  // direction (or disk) density
     float prevRevW = 0.f;
     float prevCos = light.isFinite() ? e.cosAtLight : 1.f;
@@ -185,7 +189,7 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
     for (int i = 1;; ++i) {
         Hit hit;
         ++sc.rays;
-        bool found = scene_.intersect(origin, dir, kInf, hit);
+        bool found = scene_.intersect(origin, dir, tMin, kInf, hit);
         const PathVertex& prev = sc.light[i - 1];
         // t = 0: the light subpath enters the lens (technique s = i + 1, k = i).
         if (lens && i <= plan_.maxLength() && plan_.active(i + 1, 0)) {
@@ -195,8 +199,9 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
                 z.kind = VertexKind::Camera;
                 z.p = origin + dir * tl;
                 z.n = z.ns = camera_.forward();
+                const float dl2 = glm::dot(z.p - prev.p, z.p - prev.p);
                 z.pdfFwd = prev.infinite ? prevPdfW * std::abs(glm::dot(z.n, dir))
-                                         : prevPdfW * std::abs(glm::dot(z.n, dir)) / (tl * tl);
+                                         : prevPdfW * std::abs(glm::dot(z.n, dir)) / dl2;
                 float cosLens = glm::dot(-dir, camera_.forward());
                 Vec2 raster;
                 if (cosLens > 0.f && camera_.rasterPosition(z.p, z.p - dir, raster)) {
@@ -205,7 +210,7 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
                     c.px = int(raster.x);
                     c.py = int(raster.y);
                     c.unweighted = beta * (camera_.importance(cosLens) / float(lightPaths_));
-                    const float g = prev.infinite ? 1.f : prevCos / (tl * tl);
+                    const float g = prev.infinite ? 1.f : toArea(1.f, z.p, prev);
                     if (i >= 2) {  // recursive weight (the lens vertex as y_{s-1})
                         misUpdate(mis_, z, prev, g, prevRevW, 1.0);
                         double revLens = camera_.pdfDirW(cosLens);
@@ -257,17 +262,18 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
         v.uv = hit.uv;
         v.beta = beta;
         const float cosHere = std::abs(glm::dot(hit.ng, dir));
-        const float dist2 = hit.t * hit.t;
+        // Distance between the vertices themselves, not from the offset ray origin.
+        const float dist2 = prev.infinite ? 1.f : glm::dot(hit.p - prev.p, hit.p - prev.p);
         v.pdfFwd = prev.infinite ? prevPdfW * cosHere : prevPdfW * cosHere / dist2;
         if (!(v.pdfFwd > 0.f)) break;
         if (i == 1) {
             // y0's density under direct sampling from y1 (s = 1 would have sampled it so).
             sc.lightPDirect0 = double(pick) * directPdfA(light, y0.p, v.p);
             v.dVCM = mis_.mis(sc.lightPDirect0 / (double(y0.pdfFwd) * v.pdfFwd));
-            const float g = light.isFinite() ? prevCos / dist2 : 1.f;
+            const float g = light.isFinite() ? toArea(1.f, v.p, y0) : 1.f;
             v.dVC = light.isDelta() ? 0.0 : mis_.mis(double(g) / (double(v.pdfFwd) * y0.pdfFwd));
         } else {
-            misUpdate(mis_, v, prev, prevCos / dist2, prevRevW, 1.0);
+            misUpdate(mis_, v, prev, toArea(1.f, v.p, prev), prevRevW, 1.0);
         }
         const Material& mat = scene_.materials[hit.material];
         v.bsdf = Bsdf(mat, scene_.diffuseAlbedo(mat, hit.uv), hit.ng, hit.ns, -dir, TransportMode::Importance);
@@ -289,7 +295,8 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
         prevPdfW = bs.pdfFwd;
         prevRevW = bs.pdfRev;
         prevCos = std::abs(glm::dot(hit.ng, bs.dir));
-        origin = scene_.offsetOrigin(v.p, hit.ng, bs.dir);
+        origin = v.p;
+        tMin = scene_.rayEpsilon(v.p);
         dir = bs.dir;
     }
 }
@@ -318,12 +325,13 @@ void BidirectionalIntegrator::traceEye(CounterRng& rng, int px, int py, Scratch&
 
     Rgb beta(1.f);
     Vec3 origin = cr.lensPoint, dir = cr.dir;
+    float tMin = 0.f;
     float prevPdfW = cr.pdfDirW, prevRevW = 0.f, prevCos = cr.cosAtCamera;
 
     for (int i = 1;; ++i) {
         Hit hit;
         ++sc.rays;
-        bool found = scene_.intersect(origin, dir, kInf, hit);
+        bool found = scene_.intersect(origin, dir, tMin, kInf, hit);
         const PathVertex& prev = sc.eye[i - 1];
         const int k = i;  // s = 0 technique (0, i + 1) has length i
         if (!found) {
@@ -391,10 +399,10 @@ void BidirectionalIntegrator::traceEye(CounterRng& rng, int px, int py, Scratch&
         v.light = hit.light;
         v.uv = hit.uv;
         v.beta = beta;
-        const float dist2 = hit.t * hit.t;
+        const float dist2 = glm::dot(hit.p - prev.p, hit.p - prev.p);
         v.pdfFwd = prevPdfW * std::abs(glm::dot(hit.ng, dir)) / dist2;
         if (!(v.pdfFwd > 0.f)) break;
-        misUpdate(mis_, v, prev, prevCos / dist2, prevRevW, i == 1 ? lightPaths_ : 1.0);
+        misUpdate(mis_, v, prev, toArea(1.f, v.p, prev), prevRevW, i == 1 ? lightPaths_ : 1.0);
         const Material& mat = scene_.materials[hit.material];
         v.bsdf = Bsdf(mat, scene_.diffuseAlbedo(mat, hit.uv), hit.ng, hit.ns, -dir, TransportMode::Radiance);
         v.delta = v.bsdf.isDelta();
@@ -460,7 +468,8 @@ void BidirectionalIntegrator::traceEye(CounterRng& rng, int px, int py, Scratch&
         prevPdfW = bs.pdfFwd;
         prevRevW = bs.pdfRev;
         prevCos = std::abs(glm::dot(hit.ng, bs.dir));
-        origin = scene_.offsetOrigin(v.p, hit.ng, bs.dir);
+        origin = v.p;
+        tMin = scene_.rayEpsilon(v.p);
         dir = bs.dir;
     }
 }
@@ -540,13 +549,14 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
                 double wLight = mis_.mis(pE0 / pDirect0);
                 double wCamera = mis_.mis(pEmit0 * pL1 / pDirect0) * (z.dVCM + z.dVC * mis_.mis(revZ));
                 c.wRecursive = 1.0 / (wLight + 1.0 + wCamera);
+                // The light's emission normal at y0 (point lights: towards z).
+                Vec3 nl = L.type == LightType::Triangle ? L.normal
+                          : L.type == LightType::Sphere ? (is.position - L.center) * ((L.inward ? -1.f : 1.f) / L.radius)
+                                                        : -is.dirToLight;
                 if (finiteL) {
-                    Vec3 nl = L.type == LightType::Triangle ? L.normal
-                              : L.type == LightType::Sphere ? (is.position - L.center) / L.radius
-                                                            : -is.dirToLight;
-                    c.visible = scene_.visible(z.p, z.n, is.position, nl);
+                    c.visible = scene_.visible(z.p, is.position);
                 } else {
-                    c.visible = !scene_.occluded(scene_.offsetOrigin(z.p, z.n, is.dirToLight), is.dirToLight, kInf);
+                    c.visible = !scene_.occluded(z.p, is.dirToLight, scene_.rayEpsilon(z.p), kInf);
                 }
                 ++sc.rays;
                 if (needDens) {
@@ -566,6 +576,7 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
                     PathVertex yl;
                     yl.kind = VertexKind::Light;
                     yl.p = is.position;
+                    yl.n = yl.ns = finiteL ? nl : -is.dirToLight;
                     yl.light = li;
                     yl.infinite = !finiteL;
                     yl.pdfFwd = float(pDirect0);
@@ -605,7 +616,7 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
             double wLight = mis_.mis(pEy) * (y.dVCM + y.dVC * mis_.mis(revY));
             double wCamera = mis_.mis(pLz) * (z.dVCM + z.dVC * mis_.mis(revZ));
             c.wRecursive = 1.0 / (wLight + 1.0 + wCamera);
-            c.visible = scene_.visible(z.p, z.n, y.p, y.n);
+            c.visible = scene_.visible(z.p, y.p);
             ++sc.rays;
             if (needDens) {
                 PathDensities& pd = c.dens;
@@ -694,11 +705,9 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
             }
         }
         if (y.infinite) {
-            c.visible = !scene_.occluded(z0, -dirToCam, kInf);
+            c.visible = !scene_.occluded(z0, -dirToCam, 0.f, kInf);
         } else {
-            Vec3 o = y.kind == VertexKind::Surface || (L0 && L0->isArea()) ? scene_.offsetOrigin(y.p, y.n, dirToCam) : y.p;
-            float len = glm::length(z0 - o);
-            c.visible = !scene_.occluded(o, (z0 - o) / len, len);
+            c.visible = scene_.visible(y.p, z0);
         }
         ++sc.rays;
         if (needDens || c.haveDens) {

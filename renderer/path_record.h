@@ -5,6 +5,7 @@
 #pragma once
 #include <string>
 #include <vector>
+#include "mis.h"
 #include "vecmath.h"
 #include "technique.h"
 
@@ -36,6 +37,7 @@ struct TechniqueRecord {
     double weightRecursive = 0, weightExplicit = 0;
     std::vector<double> pdfs;   // p_j, j = 0..k+1, of all techniques (0 = cannot produce)
     std::vector<double> pL, pE; // the full path's per-vertex densities x0..xk
+    PathDensities densities;    // everything the explicit weights were computed from
     Rgb weighted{0.f};          // weight * unweighted: what the film received
     int pixelX = -1, pixelY = -1;  // where it was added (t <= 1: the splat's pixel)
 };

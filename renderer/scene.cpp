@@ -240,13 +240,13 @@ void Scene::commit() {
     if (camera.width() <= 0 || camera.height() <= 0) throw std::runtime_error("the camera has no image size");
 }
 
-bool Scene::intersect(const Vec3& o, const Vec3& d, float tMax, Hit& hit) const {
+bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit& hit) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh;
     rh.ray.org_x = o.x; rh.ray.org_y = o.y; rh.ray.org_z = o.z;
     rh.ray.dir_x = d.x; rh.ray.dir_y = d.y; rh.ray.dir_z = d.z;
-    rh.ray.tnear = 0.f;
+    rh.ray.tnear = tMin;
     rh.ray.tfar = tMax;
     rh.ray.mask = ~0u;
     rh.ray.flags = 0;
@@ -292,13 +292,13 @@ bool Scene::intersect(const Vec3& o, const Vec3& d, float tMax, Hit& hit) const 
     return true;
 }
 
-bool Scene::occluded(const Vec3& o, const Vec3& d, float tMax) const {
+bool Scene::occluded(const Vec3& o, const Vec3& d, float tMin, float tMax) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRay ray;
     ray.org_x = o.x; ray.org_y = o.y; ray.org_z = o.z;
     ray.dir_x = d.x; ray.dir_y = d.y; ray.dir_z = d.z;
-    ray.tnear = 0.f;
+    ray.tnear = tMin;
     ray.tfar = tMax;
     ray.mask = ~0u;
     ray.flags = 0;
@@ -307,20 +307,18 @@ bool Scene::occluded(const Vec3& o, const Vec3& d, float tMax) const {
     return ray.tfar < 0.f;
 }
 
-Vec3 Scene::offsetOrigin(const Vec3& p, const Vec3& ng, const Vec3& dir) const {
+float Scene::rayEpsilon(const Vec3& p) const {
     float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
-    float eps = rayEpsilon_ + 4e-7f * m;
-    return p + (glm::dot(dir, ng) >= 0.f ? ng : -ng) * eps;
+    return rayEpsilon_ + 4e-7f * m;
 }
 
-bool Scene::visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const {
+bool Scene::visible(const Vec3& a, const Vec3& b) const {
     Vec3 d = b - a;
-    Vec3 oa = offsetOrigin(a, na, d);
-    Vec3 ob = offsetOrigin(b, nb, -d);
-    Vec3 seg = ob - oa;
-    float len = glm::length(seg);
+    float len = glm::length(d);
     if (!(len > 0.f)) return true;
-    return !occluded(oa, seg / len, len);
+    float ea = rayEpsilon(a), eb = rayEpsilon(b);
+    if (len <= ea + eb) return true;
+    return !occluded(a, d / len, ea, len - eb);
 }
 
 int Scene::pickLight(float u, float& prob) const {

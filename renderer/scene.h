@@ -64,11 +64,14 @@ public:
     // Throws std::runtime_error on an invalid scene (no light, bad indices).
     void commit();
 
-    bool intersect(const Vec3& origin, const Vec3& dir, float tMax, Hit& hit) const;
-    bool occluded(const Vec3& origin, const Vec3& dir, float tMax) const;
-    // Visibility between two surface points, with self-intersection offsets along their normals.
-    bool visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const;
-    Vec3 offsetOrigin(const Vec3& p, const Vec3& ng, const Vec3& dir) const;
+    // Rays start exactly at a vertex and ignore hits closer than tMin (rayEpsilon),
+    // so that a ray's direction is exactly the direction between its two vertices.
+    bool intersect(const Vec3& origin, const Vec3& dir, float tMin, float tMax, Hit& hit) const;
+    bool occluded(const Vec3& origin, const Vec3& dir, float tMin, float tMax) const;
+    // Visibility of the segment between two vertices.
+    bool visible(const Vec3& a, const Vec3& b) const;
+    // Self-intersection distance at p: relative to the scene size and to |p|.
+    float rayEpsilon(const Vec3& p) const;
 
     const BoundingSphere& bounds() const { return bounds_; }
     int environmentLight() const { return environment_; }
