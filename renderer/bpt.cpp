@@ -29,7 +29,10 @@ BidirectionalIntegrator::BidirectionalIntegrator(const Scene& scene, const Rende
     : scene_(scene), camera_(scene.camera), settings_(settings),
       plan_(scene, settings.maxLength, techniqueMask(settings)) {
     mis_.heuristic = settings.heuristic;
-    recursive_ = plan_.fullMask() && !settings.explicitMis;
+    // The recursive weights know three technique sets: all of BPT, PT's and LT's.
+    const bool userAll = TechniqueMask::parse(settings.techniques, settings.maxLength).isAll();
+    recursive_ = userAll && !settings.explicitMis;
+    misTechniques_ = settings.algorithm;
     lightPaths_ = double(camera_.width()) * camera_.height();
 }
 
@@ -110,6 +113,7 @@ void BidirectionalIntegrator::finish(Connection& c, ContributionSink& sink, Path
     out.unweighted = c.visible ? c.unweighted : Rgb(0.f);
     out.weight = float(w);
     out.weighted = out.unweighted * float(w);
+    out.splat = c.st.t <= 1;
     if (c.visible && !isBlack(out.unweighted)) sink.add(out);
     if (c.rec) {
         TechniqueRecord& r = *c.rec;
@@ -214,8 +218,9 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
                     if (i >= 2) {  // recursive weight (the lens vertex as y_{s-1})
                         misUpdate(mis_, z, prev, g, prevRevW, 1.0);
                         double revLens = camera_.pdfDirW(cosLens);
+                        const double far = misTechniques_ == Algorithm::BPT ? 1.0 : 0.0;  // LT: only (s-1, 1)
                         double wl = mis_.mis(camera_.lensPdfA()) *
-                                    (z.dVCM + z.dVC * mis_.mis(revLens) / mis_.mis(lightPaths_));
+                                    (z.dVCM + far * z.dVC * mis_.mis(revLens) / mis_.mis(lightPaths_));
                         c.wRecursive = 1.0 / (1.0 + wl);
                     }
                     if (!recursive_ || rec || i < 2) {
@@ -356,7 +361,10 @@ void BidirectionalIntegrator::traceEye(CounterRng& rng, int px, int py, Scratch&
                 c.unweighted = beta * q.radiance;
                 float pick = scene_.lightPickProb(env);
                 double pDirect = double(pick) * q.directPdfA, pEmit = double(pick) * q.emissionPdfW;
-                if (k >= 2) c.wRecursive = 1.0 / (1.0 + mis_.mis(pDirect) * v.dVCM + mis_.mis(pEmit) * v.dVC);
+                if (k >= 2) {  // PT: only (1, t-1) competes
+                    const double far = misTechniques_ == Algorithm::BPT ? 1.0 : 0.0;
+                    c.wRecursive = 1.0 / (1.0 + mis_.mis(pDirect) * v.dVCM + far * mis_.mis(pEmit) * v.dVC);
+                }
                 if (!recursive_ || rec || k < 2) {
                     PathDensities& d = c.dens;
                     d.pL.resize(k + 1);
@@ -420,7 +428,10 @@ void BidirectionalIntegrator::traceEye(CounterRng& rng, int px, int py, Scratch&
                 c.unweighted = beta * q.radiance;
                 float pick = scene_.lightPickProb(hit.light);
                 double pDirect = double(pick) * q.directPdfA, pEmit = double(pick) * q.emissionPdfW;
-                if (k >= 2) c.wRecursive = 1.0 / (1.0 + mis_.mis(pDirect) * v.dVCM + mis_.mis(pEmit) * v.dVC);
+                if (k >= 2) {  // PT: only (1, t-1) competes
+                    const double far = misTechniques_ == Algorithm::BPT ? 1.0 : 0.0;
+                    c.wRecursive = 1.0 / (1.0 + mis_.mis(pDirect) * v.dVCM + far * mis_.mis(pEmit) * v.dVC);
+                }
                 if (!recursive_ || rec || k < 2) {
                     PathDensities& d = c.dens;
                     d.pL.resize(k + 1);
@@ -547,7 +558,8 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
                                    dist2;
                 const double revZ = double(ez.pdfRev) * cz;
                 double wLight = mis_.mis(pE0 / pDirect0);
-                double wCamera = mis_.mis(pEmit0 * pL1 / pDirect0) * (z.dVCM + z.dVC * mis_.mis(revZ));
+                double wCamera = misTechniques_ != Algorithm::BPT  // PT: no technique with s >= 2
+                                     ? 0.0 : mis_.mis(pEmit0 * pL1 / pDirect0) * (z.dVCM + z.dVC * mis_.mis(revZ));
                 c.wRecursive = 1.0 / (wLight + 1.0 + wCamera);
                 // The light's emission normal at y0 (point lights: towards z).
                 Vec3 nl = L.type == LightType::Triangle ? L.normal
@@ -695,7 +707,8 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
             pEy = double(pdfDirW) * cosY / dist2;
             pLz = lens ? double(ey.pdfFwd) * cy * cosCam / dist2 : 0.0;
             revY = double(ey.pdfRev) * cy;
-            double wLight = mis_.mis(pEy / lightPaths_) * (y.dVCM + y.dVC * mis_.mis(revY));
+            double wLight = misTechniques_ != Algorithm::BPT  // LT: no technique with t >= 2
+                                ? 0.0 : mis_.mis(pEy / lightPaths_) * (y.dVCM + y.dVC * mis_.mis(revY));
             double wCamera = lens ? mis_.mis(pLz / camera_.lensPdfA()) : 0.0;
             c.wRecursive = 1.0 / (wLight + 1.0 + wCamera);
             if (rec) {

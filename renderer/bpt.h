@@ -43,6 +43,7 @@ struct Contribution {
     Rgb weighted{0.f};      // w * f / p
     Rgb unweighted{0.f};    // f / p
     float weight = 0.f;     // w
+    bool splat = false;     // t <= 1: lands on another pixel than the sample's own
 };
 
 class ContributionSink {
@@ -65,6 +66,8 @@ public:
     const TechniquePlan& plan() const { return plan_; }
     const RenderSettings& settings() const { return settings_; }
     bool usesRecursiveMis() const { return recursive_; }
+    // Which techniques the recursive weights sum over: all (BPT), or the
+    // algorithm's own when the user left the list at "all" (PT: s <= 1, LT: t <= 1).
     double lightPathsPerIteration() const { return lightPaths_; }
 
     // Sample `sampleIndex` of pixel (x, y): one light and one eye subpath and
@@ -85,6 +88,7 @@ private:
     TechniquePlan plan_;
     MisConfig mis_;
     bool recursive_ = true;
+    Algorithm misTechniques_ = Algorithm::BPT;
     double lightPaths_ = 1.0;
 };
 

@@ -11,6 +11,7 @@ Film::Film(int width, int height, const TechniquePlan* plan, bool techniqueImage
     : width_(width), height_(height), plan_(plan), techniqueImages_(techniqueImages && plan) {
     const size_t n = size_t(width) * height;
     current_.assign(n * 3, 0.f);
+    splat_.assign(n * 3, 0.f);
     sum_.assign(n * 3, 0.0);
     sumSq_.assign(n * 3, 0.0);
     slots_ = plan ? plan->slotCount() : 0;
@@ -32,35 +33,40 @@ void Film::add(const Contribution& c) {
     }
     if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return;
     const size_t p = size_t(c.y) * width_ + c.x;
-    float* px = &current_[p * 3];
-    atomicAdd(px[0], c.weighted.x);
-    atomicAdd(px[1], c.weighted.y);
-    atomicAdd(px[2], c.weighted.z);
+    auto add = [&](float& target, float v) {
+        if (c.splat) atomicAdd(target, v);
+        else target += v;
+    };
+    float* px = c.splat ? &splat_[p * 3] : &current_[p * 3];
+    add(px[0], c.weighted.x);
+    add(px[1], c.weighted.y);
+    add(px[2], c.weighted.z);
     if (techniqueImages_ && c.slot >= 0) {
         float* t = &technique_[c.slot][p * 8];
-        atomicAdd(t[0], c.weighted.x);
-        atomicAdd(t[1], c.weighted.y);
-        atomicAdd(t[2], c.weighted.z);
-        atomicAdd(t[3], u.x);
-        atomicAdd(t[4], u.y);
-        atomicAdd(t[5], u.z);
-        atomicAdd(t[6], c.weight);
-        atomicAdd(t[7], 1.f);
+        add(t[0], c.weighted.x);
+        add(t[1], c.weighted.y);
+        add(t[2], c.weighted.z);
+        add(t[3], u.x);
+        add(t[4], u.y);
+        add(t[5], u.z);
+        add(t[6], c.weight);
+        add(t[7], 1.f);
     }
 }
 
 void Film::endIteration() {
     for (size_t i = 0; i < current_.size(); ++i) {
-        double v = current_[i];
+        double v = double(current_[i]) + splat_[i];
         sum_[i] += v;
         sumSq_[i] += v * v;
-        current_[i] = 0.f;
+        current_[i] = splat_[i] = 0.f;
     }
     ++iterations_;
 }
 
 void Film::reset() {
     std::fill(current_.begin(), current_.end(), 0.f);
+    std::fill(splat_.begin(), splat_.end(), 0.f);
     std::fill(sum_.begin(), sum_.end(), 0.0);
     std::fill(sumSq_.begin(), sumSq_.end(), 0.0);
     for (auto& t : technique_) std::fill(t.begin(), t.end(), 0.f);

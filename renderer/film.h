@@ -4,8 +4,9 @@
 //   unweighted - sum of f/p (the technique's own estimate of length-k light),
 //   weight     - mean MIS weight over the samples where the technique had a
 //                non-zero contribution.
-// Contributions of t <= 1 arrive as splats at other pixels; all adds are
-// atomic. Non-finite and negative samples are counted, never written.
+// Contributions of t >= 2 land on the sample's own pixel, which only one
+// thread renders in an iteration; those of t <= 1 are splats at any pixel and
+// are added atomically. Non-finite and negative samples are counted, never written.
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -47,7 +48,8 @@ private:
     const TechniquePlan* plan_;
     bool techniqueImages_;
     uint64_t iterations_ = 0;
-    std::vector<float> current_;       // this iteration, RGB
+    std::vector<float> current_;       // this iteration, own-pixel contributions, RGB
+    std::vector<float> splat_;         // this iteration, splats (atomic), RGB
     std::vector<double> sum_, sumSq_;  // over iterations, RGB
     // Per slot: 8 floats per pixel: weighted RGB, unweighted RGB, weight sum, count.
     std::vector<std::vector<float>> technique_;

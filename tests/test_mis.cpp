@@ -14,6 +14,7 @@ namespace {
 
 struct Case {
     std::string scene;
+    Algorithm algorithm;
     MisHeuristic heuristic;
     std::string mask;
     bool rr;
@@ -134,6 +135,7 @@ bool close(double a, double b, double rel) { return std::abs(a - b) <= rel * std
 int checkCase(const Case& c, int paths) {
     Scene scene = scenes::loadScene(c.scene, 24, 24);
     RenderSettings st;
+    st.algorithm = c.algorithm;
     st.heuristic = c.heuristic;
     st.techniques = c.mask;
     st.russianRoulette = c.rr;
@@ -165,7 +167,7 @@ int checkCase(const Case& c, int paths) {
             EXPECT_NEAR(tr.weightExplicit, definitionWeight(d, tr.st.s, cfg, plan), 1e-9);
             // 3. The recursive weights agree with the explicit ones (full masks).
             if (!tr.visible) EXPECT_EQ(tr.weight, 0.0);
-            else if (plan.fullMask() && tr.weightRecursive >= 0) {
+            else if (integ.usesRecursiveMis() && tr.weightRecursive >= 0) {
                 EXPECT_NEAR(tr.weightRecursive, tr.weightExplicit, 1e-6)
                     << c.scene << " " << heuristicName(c.heuristic) << " " << techniqueName(tr.st);
                 EXPECT_EQ(tr.weight, tr.weightRecursive);
@@ -190,7 +192,7 @@ int checkCase(const Case& c, int paths) {
             if (::testing::Test::HasFailure()) return checked;
         }
     }
-    if (plan.fullMask()) EXPECT_GT(checked, paths / 4);
+    if (integ.usesRecursiveMis()) EXPECT_GT(checked, paths / 4);
     return densityChecked;
 }
 
@@ -200,19 +202,25 @@ class MisIdentities : public ::testing::TestWithParam<std::tuple<std::string, Mi
 
 TEST_P(MisIdentities, FullMask) {
     auto [scene, h] = GetParam();
-    checkCase({scene, h, "all", false}, 400);
+    checkCase({scene, Algorithm::BPT, h, "all", false}, 400);
+}
+
+TEST_P(MisIdentities, PathTracingAndLightTracing) {
+    auto [scene, h] = GetParam();
+    checkCase({scene, Algorithm::PT, h, "all", false}, 300);
+    checkCase({scene, Algorithm::LT, h, "all", false}, 300);
 }
 
 TEST_P(MisIdentities, FullMaskRussianRoulette) {
     auto [scene, h] = GetParam();
-    checkCase({scene, h, "all", true}, 300);
+    checkCase({scene, Algorithm::BPT, h, "all", true}, 300);
 }
 
 TEST_P(MisIdentities, RandomMasks) {
     auto [scene, h] = GetParam();
     std::mt19937 g(3);
     int checked = 0;
-    for (int m = 0; m < 4; ++m) checked += checkCase({scene, h, randomMask(g, 8), false}, 150);
+    for (int m = 0; m < 4; ++m) checked += checkCase({scene, Algorithm::BPT, h, randomMask(g, 8), false}, 150);
     EXPECT_GT(checked, 20);
 }
 
