@@ -34,6 +34,16 @@ int renderCommand(const RenderOptions& o) {
     const TechniquePlan& plan = r.integrator().plan();
     for (int k : plan.uncoveredLengths())
         std::fprintf(stderr, "pathlab: warning: no enabled technique samples paths of length k=%d: their light is missing\n", k);
+    {
+        auto classes = plan.uncoveredPathClasses(6);
+        if (!classes.empty()) {
+            std::string list;
+            for (size_t i = 0; i < classes.size() && i < 6; ++i) list += (i ? ", " : "") + classes[i];
+            if (classes.size() > 6) list += ", ...";
+            std::fprintf(stderr, "pathlab: warning: %zu path classes (k <= 6) no enabled technique can sample: %s\n",
+                         classes.size(), list.c_str());
+        }
+    }
     auto start = std::chrono::steady_clock::now();
     for (;;) {
         r.renderIteration();
@@ -107,6 +117,12 @@ int scenesCommand(const std::string& techniquesOf, int maxLength) {
             const TechniqueInfo& i = plan.info(s, k + 1 - s);
             if (!i.possible) std::printf("    left out (%d,%d): %s\n", s, k + 1 - s, i.reason.c_str());
         }
+    }
+    auto classes = plan.uncoveredPathClasses(std::min(maxLength, 6));
+    if (!classes.empty()) {
+        std::printf("path classes no technique can sample (k <= %d):", std::min(maxLength, 6));
+        for (auto& c : classes) std::printf(" [%s]", c.c_str());
+        std::printf("\n");
     }
     return 0;
 }

@@ -58,6 +58,7 @@ json techniqueListJson(const TechniquePlan& plan) {
         }
     }
     out["uncovered_lengths"] = plan.uncoveredLengths();
+    out["uncovered_path_classes"] = plan.uncoveredPathClasses(6);
     return out;
 }
 

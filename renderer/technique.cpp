@@ -106,6 +106,10 @@ TechniquePlan::TechniquePlan(const Scene& scene, int maxLength, const TechniqueM
     for (const Material& m : scene.materials)
         if (!m.isSpecular() && !m.isBlack()) nonSpecular = true;
     pinhole_ = scene.camera.isPinhole();
+    hasDiffuse_ = nonSpecular;
+    hittableLight_ = hittableLight;
+    for (const Material& m : scene.materials)
+        if (m.isSpecular()) hasSpecular_ = true;
 
     for (int k = 1; k <= maxLength; ++k)
         for (int s = 0; s <= k + 1; ++s) {
@@ -152,4 +156,31 @@ std::vector<int> TechniquePlan::uncoveredLengths() const {
     return out;
 }
 
+}  // namespace pl
+
+namespace pl {
+std::vector<std::string> TechniquePlan::uncoveredPathClasses(int maxK) const {
+    std::vector<std::string> out;
+    maxK = std::min(maxK, maxLength_);
+    for (int k = 1; k <= maxK; ++k) {
+        const int interior = k - 1;  // vertices x1 .. x_{k-1}
+        for (int bits = 0; bits < (1 << interior); ++bits) {
+            // bit i set: x_{i+1} is specular (S), else diffuse/glossy (D)
+            bool usesS = bits != 0, usesD = bits != (1 << interior) - 1;
+            if ((usesS && !hasSpecular_) || (usesD && interior > 0 && !hasDiffuse_)) continue;
+            auto specular = [&](int i) { return i >= 1 && i <= interior && ((bits >> (i - 1)) & 1); };
+            bool covered = false;
+            for (int j = 0; j <= k + 1 && !covered; ++j) {
+                if (!active(j, k + 1 - j)) continue;
+                if (j >= 1 && j <= k && (specular(j - 1) || specular(j))) continue;
+                covered = true;
+            }
+            if (covered) continue;
+            std::string c = "L";
+            for (int i = 1; i <= interior; ++i) c += specular(i) ? " S" : " D";
+            out.push_back(c + " E");
+        }
+    }
+    return out;
+}
 }  // namespace pl

@@ -65,12 +65,17 @@ public:
     int maxEyeVertices() const { return maxT_; }
     // Path lengths with no active technique (their light is missing: bias).
     std::vector<int> uncoveredLengths() const;
+    // Heckbert path classes up to length maxK that no active technique can
+    // sample, e.g. "L S D S E" with a point light and a pinhole: every
+    // connection would touch a specular vertex or a delta end.
+    std::vector<std::string> uncoveredPathClasses(int maxK) const;
     bool pinhole() const { return pinhole_; }
 
 private:
     int index(int s, int t) const;
     int maxLength_ = 0, slots_ = 0, maxS_ = 0, maxT_ = 0;
     bool fullMask_ = true, pinhole_ = true;
+    bool hasSpecular_ = false, hasDiffuse_ = false, hittableLight_ = false;
     std::vector<TechniqueInfo> infos_;
     std::vector<Technique> slotTechniques_;
 };
