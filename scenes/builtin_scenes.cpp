@@ -99,7 +99,7 @@ Scene cornellSmallVcm(bool glossyFloor, bool largeMirrorSphere) {
 
 // Inside a closed diffuse sphere of albedo rho emitting Le everywhere:
 // L = Le (1 - rho^K) / (1 - rho) for paths up to K segments (notation.md).
-Scene furnace(float albedo, float emission, float radius) {
+Scene furnace(float albedo, float emission, float radius, float lensRadius) {
     if (!(albedo >= 0.f && albedo < 1.f)) throw std::runtime_error("furnace: albedo must be in [0, 1)");
     if (!(emission > 0.f)) throw std::runtime_error("furnace: emission must be > 0");
     Scene sc;
@@ -113,7 +113,9 @@ Scene furnace(float albedo, float emission, float radius) {
     s.material = addMaterial(sc, diffuse("furnace wall", Rgb(albedo)));
     s.emission = Rgb(emission);
     sc.spheres.push_back(s);
-    sc.camera = Camera(Vec3(0.f), Vec3(0.f, 1.f, 0.f), Vec3(0.f, 0.f, 1.f), 60.f, 64, 64);
+    // lens > 0: a thin lens focused on the far wall; light subpaths can hit it (t = 0).
+    if (!(lensRadius >= 0.f && lensRadius < 0.5f * radius)) throw std::runtime_error("furnace: lens must be in [0, radius/2)");
+    sc.camera = Camera(Vec3(0.f), Vec3(0.f, 1.f, 0.f), Vec3(0.f, 0.f, 1.f), 60.f, 64, 64, lensRadius, radius);
     return sc;
 }
 

@@ -99,3 +99,34 @@ TEST(Furnace, RussianRouletteStaysUnbiased) {
     EXPECT_GT(m.se, 0.0);  // roulette adds variance ...
     EXPECT_NEAR(m.mean, closedForm(kK), 3 * m.se);  // ... but no bias
 }
+
+// A thin lens inside the furnace: light subpaths can hit it, so t = 0 exists
+// and every technique, t = 0 included, must estimate its path length.
+TEST(Furnace, ThinLensEveryTechnique) {
+    Scene scene = scenes::loadScene("furnace:albedo=0.6,emission=1.5,lens=0.2", kW, kH);
+    ASSERT_FALSE(scene.camera.isPinhole());
+    for (MisHeuristic h : {MisHeuristic::Balance, MisHeuristic::Power}) {
+        RenderSettings st;
+        st.maxLength = 4;
+        st.heuristic = h;
+        st.seed = 13;
+        BidirectionalIntegrator integ(scene, st);
+        const TechniquePlan& plan = integ.plan();
+        EXPECT_EQ(plan.slotCount(), 3 + 4 + 5 + 6);  // all k + 2 techniques per length
+        EXPECT_TRUE(plan.active(3, 0));
+        const int iterations = 400;  // t = 0 hits of the small lens are rare events
+        std::vector<std::vector<double>> per(plan.slotCount(), std::vector<double>(iterations, 0.0));
+        std::vector<double> image(iterations, 0.0);
+        test::forEachSample(integ, kW, kH, iterations, [&](int it, const Contribution& c) {
+            per[c.slot][it] += (c.unweighted.x + c.unweighted.y + c.unweighted.z) / (3.0 * kW * kH);
+            image[it] += (c.weighted.x + c.weighted.y + c.weighted.z) / (3.0 * kW * kH);
+        });
+        for (int slot = 0; slot < plan.slotCount(); ++slot) {
+            const Technique& t = plan.slotTechnique(slot);
+            test::MeanSe m = test::meanSe(per[slot]);
+            EXPECT_NEAR(m.mean, kLe * std::pow(kRho, t.k() - 1), 3 * m.se + 1e-5) << techniqueName(t);
+        }
+        test::MeanSe m = test::meanSe(image);
+        EXPECT_NEAR(m.mean, kLe * (1 - std::pow(kRho, 4)) / (1 - kRho), 3 * m.se) << heuristicName(h);
+    }
+}

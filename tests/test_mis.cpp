@@ -47,7 +47,7 @@ std::vector<X> fullPath(const PathRecord& rec, const TechniqueRecord& tr) {
         x[0].infinite = tr.sampledLight.infinite;
     }
     for (int i = s; i <= k; ++i) x[i] = fromV(rec.eye[k - i]);
-    if (t == 0) x[k] = X{tr.to, Vec3(0), Vec3(0), -1, -1, true, false};
+    if (t <= 1) x[k] = X{tr.to, Vec3(0), Vec3(0), -1, -1, true, false};  // the lens point of this connection
     if (s == 0) x[0].light = rec.eye[t - 1].light;
     return x;
 }
@@ -226,6 +226,7 @@ TEST_P(MisIdentities, RandomMasks) {
 
 INSTANTIATE_TEST_SUITE_P(Cornell, MisIdentities,
                          ::testing::Combine(::testing::Values("cornell-smallvcm", "cornell-smallvcm-diffuse",
-                                                              "point-over-plane", "furnace"),
+                                                              "point-over-plane", "furnace",
+                                                              "furnace:lens=0.1"),
                                             ::testing::Values(MisHeuristic::Balance, MisHeuristic::Power,
                                                               MisHeuristic::Uniform)));
