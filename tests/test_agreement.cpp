@@ -16,11 +16,11 @@ struct RegionStats {
     std::vector<test::MeanSe> r;  // per region and channel
 };
 
-RegionStats render(const Scene& scene, Algorithm a, MisHeuristic h, int iterations) {
+RegionStats render(const Scene& scene, Algorithm a, MisHeuristic h, int iterations, int maxLength = 6) {
     RenderSettings st;
     st.algorithm = a;
     st.heuristic = h;
-    st.maxLength = 6;
+    st.maxLength = maxLength;
     st.seed = 1234;
     BidirectionalIntegrator integ(scene, st);
     std::vector<std::vector<double>> per(kRegions * 3, std::vector<double>(iterations, 0.0));
@@ -97,4 +97,69 @@ TEST(Agreement, WeightedTechniqueImagesSumToTheFinalImage) {
             }
         }
     }
+}
+
+// Refraction is not symmetric (the lecture): light subpaths must use the
+// adjoint BSDF (no 1/eta^2). BPT's light-side techniques carry the caustic of
+// a glass sphere on the floor; path tracing finds it only by hitting the light
+// through the glass (s = 0). Both must agree, region by region.
+TEST(Agreement, GlassSphereCausticPathTracingVsBpt) {
+    Scene scene = scenes::cornellSmallVcm(false, false);
+    Material glass;
+    glass.name = "glass";
+    glass.type = MaterialType::Glass;
+    glass.ior = 1.6f;
+    scene.materials.push_back(glass);
+    Sphere s;
+    s.center = Vec3(0.2f, 0.1f, -0.78f);
+    s.radius = 0.5f;
+    s.material = int(scene.materials.size()) - 1;
+    scene.spheres.push_back(s);
+    scene.camera = scene.camera.withSize(kW, kH);
+    scene.commit();
+    RegionStats pt = render(scene, Algorithm::PT, MisHeuristic::Power, 256, 8);
+    RegionStats bpt = render(scene, Algorithm::BPT, MisHeuristic::Power, 96, 8);
+    expectAgree(pt, bpt, "pt vs bpt, glass sphere");
+}
+
+// The camera and a diffuse floor inside a big glass sphere, the light outside:
+// light tracing carries light into the glass (importance is not scaled by
+// 1/eta^2), path tracing carries radiance out of it (it is). A BSDF that
+// treated both the same would make them disagree by eta^2 = 2.56.
+TEST(Agreement, RefractionIsNotSymmetric) {
+    Scene sc;
+    Material floor;
+    floor.diffuse = Rgb(0.7f);
+    floor.twoSided = true;
+    Material glass;
+    glass.type = MaterialType::Glass;
+    glass.ior = 1.6f;
+    Material black;
+    sc.materials = {floor, glass, black};
+    Mesh f;
+    f.positions = {{-1.5f, -1.5f, -1.f}, {1.5f, -1.5f, -1.f}, {1.5f, 1.5f, -1.f}, {-1.5f, 1.5f, -1.f}};
+    f.triangles = {{0, 1, 2}, {2, 3, 0}};
+    f.material = 0;
+    sc.meshes.push_back(f);
+    Mesh light;  // facing down
+    light.positions = {{-4.f, -4.f, 5.f}, {-4.f, 4.f, 5.f}, {4.f, 4.f, 5.f}, {4.f, -4.f, 5.f}};
+    light.triangles = {{0, 1, 2}, {2, 3, 0}};
+    light.material = 2;
+    light.emission = Rgb(4.f);
+    sc.meshes.push_back(light);
+    Sphere s;
+    s.center = Vec3(0.f);
+    s.radius = 3.f;
+    s.material = 1;
+    sc.spheres.push_back(s);
+    sc.camera = Camera(Vec3(0.f, -0.5f, 0.5f), Vec3(0.f, 0.3f, -1.f), Vec3(0.f, 1.f, 0.f), 50.f, kW, kH);
+    sc.commit();
+    RegionStats pt = render(sc, Algorithm::PT, MisHeuristic::Power, 128, 6);
+    RegionStats lt = render(sc, Algorithm::LT, MisHeuristic::Power, 128, 6);
+    RegionStats bpt = render(sc, Algorithm::BPT, MisHeuristic::Power, 64, 6);
+    expectAgree(pt, lt, "pt vs lt inside glass");
+    expectAgree(pt, bpt, "pt vs bpt inside glass");
+    double total = 0;
+    for (auto& m : lt.r) total += m.mean;
+    EXPECT_GT(total, 0.1);
 }
