@@ -18,13 +18,15 @@ bool receiverOutside(const Light& l, const Vec3& x) {
     Vec3 d = x - l.center;
     return glm::dot(d, d) > l.radius * l.radius * 1.00001f;
 }
-// Density, in solid angle at `x`, of the cone sampling (outside receivers).
-float conePdfW(const Light& l, const Vec3& x) {
+// 1 - cos(theta_max) of the cone the sphere subtends from `x`, as
+// sin^2 / (1 + cos): no cancellation for small, distant spheres.
+float coneOneMinusCosMax(const Light& l, const Vec3& x) {
     Vec3 d = l.center - x;
-    float sin2Max = l.radius * l.radius / glm::dot(d, d);
-    float cosMax = std::sqrt(std::max(0.f, 1.f - sin2Max));
-    return pdfUniformCone(cosMax);
+    float sin2Max = std::min(1.f, l.radius * l.radius / glm::dot(d, d));
+    return sin2Max / (1.f + std::sqrt(1.f - sin2Max));
 }
+// Density, in solid angle at `x`, of the cone sampling (outside receivers).
+float conePdfW(const Light& l, const Vec3& x) { return pdfUniformCap(coneOneMinusCosMax(l, x)); }
 }  // namespace
 
 IlluminationSample illuminate(const Light& l, const Vec3& x, float u1, float u2) {
@@ -33,10 +35,9 @@ IlluminationSample illuminate(const Light& l, const Vec3& x, float u1, float u2)
         Vec3 wc = l.center - x;
         float dc = glm::length(wc);
         wc /= dc;
-        float sinMax = l.radius / dc;
-        float cosMax = std::sqrt(std::max(0.f, 1.f - sinMax * sinMax));
-        Vec3 local = sampleUniformCone(u1, u2, cosMax);
-        float cosT = local.z, sinT2 = 1.f - cosT * cosT;
+        float oneMinusCosMax = coneOneMinusCosMax(l, x);
+        Vec3 local = sampleUniformCap(u1, u2, oneMinusCosMax);
+        float cosT = local.z, sinT2 = local.x * local.x + local.y * local.y;
         // Distance to the near intersection with the sphere along the sampled direction.
         float ds = dc * cosT - std::sqrt(std::max(0.f, l.radius * l.radius - dc * dc * sinT2));
         Vec3 dir = Frame(wc).toWorld(local);
@@ -45,7 +46,7 @@ IlluminationSample illuminate(const Light& l, const Vec3& x, float u1, float u2)
         s.distance = ds;
         Vec3 n = emitNormal(l, s.position);
         s.cosAtLight = std::max(glm::dot(n, -dir), 1e-7f);
-        s.directPdfW = pdfUniformCone(cosMax);
+        s.directPdfW = pdfUniformCap(oneMinusCosMax);
     } else if (!receiverOutside(l, x) && l.inward) {
         Vec3 p = l.center + l.radius * sampleUniformSphere(u1, u2);
         Vec3 d = p - x;

@@ -20,14 +20,17 @@ inline Vec3 sampleUniformSphere(float u1, float u2) {
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-// Uniform cone about +z with cos(theta) >= cosMax: pdf = 1 / (2 pi (1 - cosMax)).
-inline Vec3 sampleUniformCone(float u1, float u2, float cosMax) {
-    float cosT = 1.f - u1 * (1.f - cosMax);
-    float sinT = std::sqrt(std::max(0.f, 1.f - cosT * cosT));
+// Uniform spherical cap about +z with 1 - cos(theta) <= oneMinusCosMax:
+// pdf = 1 / (2 pi oneMinusCosMax). Parametrised by w = 1 - cos(theta), not by
+// cos(theta): near 1 a float cosine has too few digits for a narrow cone (a
+// small, distant sphere light). Pass oneMinusCosMax = sin^2 / (1 + cos).
+inline Vec3 sampleUniformCap(float u1, float u2, float oneMinusCosMax) {
+    float w = u1 * oneMinusCosMax;
+    float sinT = std::sqrt(std::max(0.f, w * (2.f - w)));
     float phi = 2.f * kPi * u2;
-    return {sinT * std::cos(phi), sinT * std::sin(phi), cosT};
+    return {sinT * std::cos(phi), sinT * std::sin(phi), 1.f - w};
 }
-inline float pdfUniformCone(float cosMax) { return 1.f / (2.f * kPi * (1.f - cosMax)); }
+inline float pdfUniformCap(float oneMinusCosMax) { return 1.f / (2.f * kPi * oneMinusCosMax); }
 
 // Phong lobe cos^n(alpha) about +z: pdf = (n+1)/(2 pi) cos^n(alpha).
 inline Vec3 samplePowerCosine(float u1, float u2, float n) {
