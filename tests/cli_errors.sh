@@ -27,6 +27,14 @@ expect 2 "albedo" -- render --scene "furnace:albedo=2" --spp 1
 expect 2 "unknown parameter" -- render --scene "furnace:colour=2" --spp 1
 expect 2 "outside" -- inspect --scene furnace --pixel 999,0
 expect 2 "pixel" -- inspect --scene furnace --pixel abc
-expect 2 "missing.gltf" -- render --scene "$tmp/missing.gltf" --spp 1
+# glTF files: each error names the file, on one line.
+corpus="$(cd "$(dirname "$0")" && pwd)/gltf_corpus"
+expect 2 "missing.gltf: no such file" -- render --scene "$tmp/missing.gltf" --spp 1
+expect 2 "broken-json.gltf: invalid JSON" -- render --scene "$corpus/broken-json.gltf" --spp 1
+expect 2 "index-out-of-range.gltf: mesh 0 primitive 0: index 7" -- render --scene "$corpus/index-out-of-range.gltf" --spp 1
+expect 2 "missing-buffer.gltf: File not found" -- render --scene "$corpus/missing-buffer.gltf" --spp 1
+expect 2 "no-light.gltf: the scene has no light" -- render --scene "$corpus/no-light.gltf" --spp 1
+expect 2 "no camera named 'nope'" -- render --scene cornell --camera nope --spp 1
+expect 2 "applies to glTF scenes only" -- render --scene furnace --camera x --spp 1
 rm -rf "$tmp"
 exit $fail

@@ -1,0 +1,37 @@
+// Finding assets/ (the classroom scenes) from wherever pathlab runs.
+#include <cstdlib>
+#include <filesystem>
+#include "scene_library.h"
+
+namespace pl::scenes {
+
+namespace fs = std::filesystem;
+
+std::string assetsDir() {
+    std::error_code ec;
+    if (const char* env = std::getenv("PATHLAB_ASSETS"); env && *env && fs::is_directory(env, ec)) return env;
+    // build/pathlab -> build/../assets
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        for (const fs::path& p : {exe.parent_path().parent_path() / "assets", exe.parent_path() / "assets"})
+            if (fs::is_directory(p / "scenes", ec)) return p.string();
+    }
+#ifdef PATHLAB_ASSETS_DIR
+    if (fs::is_directory(PATHLAB_ASSETS_DIR, ec)) return PATHLAB_ASSETS_DIR;
+#endif
+    return "";
+}
+
+std::string classroomScenePath(const std::string& name) {
+    if (name.empty() || name.find('/') != std::string::npos) return "";
+    const std::string dir = assetsDir();
+    if (dir.empty()) return "";
+    std::error_code ec;
+    for (const char* ext : {"", ".gltf", ".glb"}) {
+        const fs::path p = fs::path(dir) / "scenes" / (name + ext);
+        if (fs::is_regular_file(p, ec) && (p.extension() == ".gltf" || p.extension() == ".glb")) return p.string();
+    }
+    return "";
+}
+
+}  // namespace pl::scenes
