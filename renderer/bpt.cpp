@@ -163,6 +163,7 @@ void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, Contr
 void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, ContributionSink& sink, PathRecord* rec) const {
     sc.light.clear();
     const int nL = plan_.maxLightVertices();
+    sc.light.reserve(size_t(nL) + 1);  // references to earlier vertices stay valid
     if (nL == 0) return;
     float pick;
     int li = scene_.pickLight(rng.next(), pick);
@@ -312,6 +313,7 @@ void BidirectionalIntegrator::traceEye(CounterRng& rng, int px, int py, Scratch&
                                        PathRecord* rec) const {
     sc.eye.clear();
     const int nE = plan_.maxEyeVertices();
+    sc.eye.reserve(size_t(nE) + 1);  // references to earlier vertices stay valid
     if (nE == 0) return;
     float rx = px + rng.next(), ry = py + rng.next();
     float ul1 = rng.next(), ul2 = rng.next();
@@ -566,9 +568,9 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
                           : L.type == LightType::Sphere ? (is.position - L.center) * ((L.inward ? -1.f : 1.f) / L.radius)
                                                         : -is.dirToLight;
                 if (finiteL) {
-                    c.visible = scene_.visible(z.p, is.position);
+                    c.visible = scene_.visible(z.p, z.n, is.position, L.isDelta() ? Vec3(0.f) : nl);
                 } else {
-                    c.visible = !scene_.occluded(z.p, is.dirToLight, scene_.rayEpsilon(z.p), kInf);
+                    c.visible = !scene_.occluded(z.p, is.dirToLight, scene_.rayEpsilon(z.p, z.n, is.dirToLight), kInf);
                 }
                 ++sc.rays;
                 if (needDens) {
@@ -628,7 +630,7 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
             double wLight = mis_.mis(pEy) * (y.dVCM + y.dVC * mis_.mis(revY));
             double wCamera = mis_.mis(pLz) * (z.dVCM + z.dVC * mis_.mis(revZ));
             c.wRecursive = 1.0 / (wLight + 1.0 + wCamera);
-            c.visible = scene_.visible(z.p, y.p);
+            c.visible = scene_.visible(z.p, z.n, y.p, y.n);
             ++sc.rays;
             if (needDens) {
                 PathDensities& pd = c.dens;
@@ -720,7 +722,7 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
         if (y.infinite) {
             c.visible = !scene_.occluded(z0, -dirToCam, 0.f, kInf);
         } else {
-            c.visible = scene_.visible(y.p, z0);
+            c.visible = scene_.visible(y.p, (s == 1 && L0->isDelta()) ? Vec3(0.f) : y.n, z0, Vec3(0.f));
         }
         ++sc.rays;
         if (needDens || c.haveDens) {

@@ -204,7 +204,7 @@ void Scene::commit() {
     embree_ = std::make_unique<Embree>();
     embree_->device = rtcNewDevice(nullptr);
     embree_->scene = rtcNewScene(embree_->device);
-    rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST);  // watertight edges: no leaks in corners
     rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_HIGH);
     for (size_t mi = 0; mi < meshes.size(); ++mi) {
         const Mesh& m = meshes[mi];
@@ -310,6 +310,22 @@ bool Scene::occluded(const Vec3& o, const Vec3& d, float tMin, float tMax) const
 float Scene::rayEpsilon(const Vec3& p) const {
     float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
     return rayEpsilon_ + 4e-7f * m;
+}
+
+float Scene::rayEpsilon(const Vec3& p, const Vec3& n, const Vec3& dir) const {
+    const float e = rayEpsilon(p);
+    if (glm::dot(n, n) == 0.f) return e;
+    return e / std::max(std::abs(glm::dot(n, dir)), 1e-5f);
+}
+
+bool Scene::visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const {
+    Vec3 d = b - a;
+    float len = glm::length(d);
+    if (!(len > 0.f)) return true;
+    const Vec3 dir = d / len;
+    float ea = rayEpsilon(a, na, dir), eb = rayEpsilon(b, nb, dir);
+    if (len <= ea + eb) return true;
+    return !occluded(a, dir, ea, len - eb);
 }
 
 bool Scene::visible(const Vec3& a, const Vec3& b) const {

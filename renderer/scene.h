@@ -70,8 +70,16 @@ public:
     bool occluded(const Vec3& origin, const Vec3& dir, float tMin, float tMax) const;
     // Visibility of the segment between two vertices.
     bool visible(const Vec3& a, const Vec3& b) const;
+    // The same for vertices on surfaces with geometric normals na, nb (zero for points:
+    // the camera, a point light), with the grazing-aware epsilons below.
+    bool visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const;
     // Self-intersection distance at p: relative to the scene size and to |p|.
     float rayEpsilon(const Vec3& p) const;
+    // For a ray leaving a surface point p (geometric normal n) in the unit direction dir:
+    // p is off its surface by up to about rayEpsilon(p), so a ray at angle theta to the
+    // surface can meet it again up to rayEpsilon(p) / sin(theta) away: the epsilon grows
+    // as 1 / |cos(n, dir)| (up to 1e5 x; n = 0: no growth).
+    float rayEpsilon(const Vec3& p, const Vec3& n, const Vec3& dir) const;
 
     const BoundingSphere& bounds() const { return bounds_; }
     int environmentLight() const { return environment_; }
