@@ -14,3 +14,6 @@ for t in $SAN_TESTS; do [ -f "tests/$t.cpp" ] && targets+=("$t"); done
 cmake --build build-asan -j"$(nproc)" --target "${targets[@]}"
 labels=$(IFS='|'; echo "${targets[*]}")
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j"$(nproc)" -L "^(${labels})\$")
+
+# The glTF loader under libFuzzer for a bounded time (clang, ASan + UBSan).
+bash scripts/fuzz.sh 60 2>&1 | tail -n 15
