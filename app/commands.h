@@ -7,6 +7,7 @@ namespace pl::app {
 
 struct RenderOptions {
     std::string scene = "cornell-smallvcm";
+    std::string camera;  // glTF scenes: the camera (or camera node) to render from; empty = the first
     RenderSettings settings;
     int spp = 16;
     double seconds = 0;  // > 0: render for this long instead of spp

@@ -29,7 +29,7 @@ int renderCommand(const RenderOptions& o) {
         if (ext != ".exr" && ext != ".pfm" && ext != ".hdr" && ext != ".png")
             throw std::runtime_error(o.out + ": unknown image format (use .exr, .pfm, .hdr or .png)");
     }
-    Scene scene = scenes::loadScene(o.scene, o.width, o.height);
+    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr});
     ProgressiveRenderer r(scene, o.settings, !o.techniqueImages.empty(), o.threads);
     const TechniquePlan& plan = r.integrator().plan();
     for (int k : plan.uncoveredLengths())
@@ -77,7 +77,7 @@ int renderCommand(const RenderOptions& o) {
 }
 
 int inspectCommand(const RenderOptions& o, int px, int py, uint64_t sample, bool json) {
-    Scene scene = scenes::loadScene(o.scene, o.width, o.height);
+    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr});
     BidirectionalIntegrator integ(scene, o.settings);
     if (px < 0 || py < 0 || px >= scene.camera.width() || py >= scene.camera.height())
         throw std::runtime_error("pixel " + std::to_string(px) + "," + std::to_string(py) + " is outside the " +

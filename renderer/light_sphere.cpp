@@ -14,9 +14,12 @@ Vec3 emitNormal(const Light& l, const Vec3& p) {
     Vec3 n = glm::normalize(p - l.center);
     return l.inward ? -n : n;
 }
+// Is x outside the sphere? Vertices ON it (a furnace's) carry the float rounding of their
+// coordinates, about 1e-7 |x| (1/16 at 1e6 from the origin): the margin grows with |x| too.
 bool receiverOutside(const Light& l, const Vec3& x) {
     Vec3 d = x - l.center;
-    return glm::dot(d, d) > l.radius * l.radius * 1.00001f;
+    const float m = std::max(std::abs(x.x), std::max(std::abs(x.y), std::abs(x.z)));
+    return glm::length(d) > l.radius * 1.000005f + 4e-7f * m;
 }
 // 1 - cos(theta_max) of the cone the sphere subtends from `x`, as
 // sin^2 / (1 + cos): no cancellation for small, distant spheres.
@@ -96,7 +99,11 @@ RadianceQuery radiance(const Light& l, const Vec3& hitPoint, const Vec3& rayDir,
 
 // Density of y0 = p under illuminate() from receiver x, in area measure.
 float directPdfA(const Light& l, const Vec3& p, const Vec3& x) {
-    if (!(receiverOutside(l, x) && !l.inward)) return invArea(l);
+    // illuminate() samples by area from inside an inward sphere, by the cone from outside an
+    // outward one, and not at all otherwise: there its density is 0, and MIS must know it.
+    const bool outside = receiverOutside(l, x);
+    if (l.inward) return outside ? 0.f : invArea(l);
+    if (!outside) return 0.f;
     Vec3 d = p - x;
     float dist = glm::length(d);
     float cosL = std::abs(glm::dot(emitNormal(l, p), d / dist));

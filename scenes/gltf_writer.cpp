@@ -127,7 +127,9 @@ struct Writer {
             use("KHR_materials_ior");
         }
         if (!f.exact)
-            g.extras = pathlab({{"diffuse", vec3(pm.diffuse)}, {"phong", vec3(pm.phong)}, {"phongExponent", number(pm.phongExponent)}});
+            // "type" too: a sharp lobe (roughness <= kMirrorRoughness, metallic >= 0.5) would load as a mirror.
+            g.extras = pathlab({{"type", Value(std::string("diffuse"))}, {"diffuse", vec3(pm.diffuse)}, {"phong", vec3(pm.phong)},
+                                {"phongExponent", number(pm.phongExponent)}});
         if (pm.diffuseTexture >= 0 && size_t(pm.diffuseTexture) < textureIndex.size())
             g.pbrMetallicRoughness.baseColorTexture.index = textureIndex[size_t(pm.diffuseTexture)];
         // Le = emissiveFactor x emissive_strength, the factor in [0, 1].

@@ -167,7 +167,8 @@ std::vector<StressScene> stressScenes() {
         out.push_back(finish(
             mirror ? "phong-near-mirror" : "phong-near-diffuse",
             mirror ? "A tilted Phong plane with exponent 1e5 (lobe pdf up to 1.6e4 per sr) reflecting a sphere light into "
-                     "the camera: BSDF sampling finds it, connections almost never do. PT, LT and BPT must agree."
+                     "the camera: BSDF sampling finds it, connections almost never do; the techniques' densities of "
+                     "one path span over 40 decades, beyond a float's range. PT and BPT must agree."
                    : "A tilted Phong plane with exponent 0.01 (a lobe as wide as a hemisphere, about the mirror "
                      "direction) lit by a sphere light. PT, LT and BPT must agree.",
             std::move(sc), camera(T, {0, -1.5, 1.0}, {0, 0, 0}, {0, 0, 1}, mirror ? 15.f : 40.f, 32, 32)));
@@ -225,8 +226,9 @@ std::vector<StressScene> stressScenes() {
         out.push_back(finish("specular-wedge",
                              "Two near-mirror Phong plates (n = 1e5, 2% diffuse) meeting at 5 degrees under a uniform "
                              "sky; camera rays bounce dozens of times towards the apex and back, with segments "
-                             "shrinking to nothing. The technique densities of one path span more decades than a float "
-                             "holds, squared by the power heuristic. PT and BPT must agree; weights must sum to 1.",
+                             "shrinking towards the apex. One path's densities reach 1e200 and its techniques' densities "
+                             "span about 25 decades (squared by the power heuristic). PT and BPT must agree; weights "
+                             "must sum to 1.",
                              std::move(sc), camera(T, {4.6, 0, 0.25}, {0, 0, 0.05}, {0, 0, 1}, 20.f, 24, 24)));
     }
     return out;

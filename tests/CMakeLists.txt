@@ -18,6 +18,9 @@ foreach(src ${PATHLAB_TEST_SOURCES})
 endforeach()
 # Command-line behaviour (exit codes, one-line errors) is tested by a script.
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:pathlab>)
+# The stress suite (assets/scenes/stress) in its short mode: exit 1 when a case fails.
+add_test(NAME stress COMMAND $<TARGET_FILE:pathlab> stress)
+set_tests_properties(stress PROPERTIES TIMEOUT 600)
 # The GUI window under Xvfb and the GUI's command line (tests/gui_window.sh).
 if(TARGET pathlab_viz)
   add_executable(gui_png_check gui_png_check.cpp)

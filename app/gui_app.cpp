@@ -1,0 +1,467 @@
+#include "gui_app.h"
+#include <imgui.h>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include "scenes/scene_library.h"
+#include "viz/inspector_table.h"
+#include "viz/legend.h"
+
+namespace pl::app {
+
+const char* panelName(Panel p) {
+    switch (p) {
+    case Panel::Render: return "render";
+    case Panel::Scene: return "scene";
+    case Panel::Grid: return "grid";
+    case Panel::Inspector: return "inspector";
+    }
+    return "?";
+}
+
+bool parsePanel(const std::string& name, Panel& out) {
+    for (Panel p : {Panel::Render, Panel::Scene, Panel::Grid, Panel::Inspector})
+        if (name == panelName(p)) {
+            out = p;
+            return true;
+        }
+    return false;
+}
+
+std::string maskToString(const TechniqueMask& mask, int K) {
+    std::string off, on;
+    int nOff = 0, nOn = 0;
+    for (int k = 1; k <= K; ++k)
+        for (int s = 0; s <= k + 1; ++s) {
+            int t = k + 1 - s;
+            std::string item = "s" + std::to_string(s) + "t" + std::to_string(t);
+            if (mask.enabled(s, t)) {
+                on += "," + item;
+                ++nOn;
+            } else {
+                off += ",-" + item;
+                ++nOff;
+            }
+        }
+    if (nOff == 0) return "all";
+    if (nOn == 0) return "none";
+    return nOff <= nOn ? "all" + off : "none" + on;
+}
+
+GuiApp::GuiApp(const GuiState& state, int threads, bool background)
+    : session_(std::make_unique<RenderSession>(threads, background)), canvas_(std::make_unique<viz::Canvas>()) {
+    st_.scene.clear();
+    std::string err = applyState(state);
+    if (!err.empty()) throw std::runtime_error(err);
+    sceneField_ = st_.scene;
+    if (!statusError_) status("scene " + st_.scene + ": " + (scene_ ? scene_->description : ""));
+}
+
+GuiApp::~GuiApp() { session_.reset(); }
+
+void GuiApp::status(const std::string& message, bool error) {
+    status_ = message;
+    statusError_ = error;
+}
+
+std::optional<std::string> GuiApp::takeWindowExport() {
+    auto e = windowExport_;
+    windowExport_.reset();
+    return e;
+}
+
+std::shared_ptr<const Scene> GuiApp::readScene(const std::string& name, int width, int height, const std::string& camera) {
+    std::vector<std::string> warnings;
+    auto scene = std::make_shared<const Scene>(scenes::loadScene(name, {width, height, camera, &warnings}));
+    for (const std::string& w : warnings) status("warning: " + w, true);
+    return scene;
+}
+
+bool GuiApp::loadScene(const std::string& name, int width, int height) {
+    try {
+        const std::string camera = name == st_.scene ? st_.camera : "";
+        status("");
+        auto scene = readScene(name, width, height, camera);
+        st_.camera = camera;
+        session_->setScene(scene, st_.settings);
+        scene_ = scene;
+        st_.scene = name;
+        st_.width = width;
+        st_.height = height;
+        sceneView_.setScene(scene_);
+        orbit_ = viz::defaultOrbit(*scene_);
+        record_.reset();
+        steps_.clear();
+        if (st_.pixel && (st_.pixel->x >= scene_->camera.width() || st_.pixel->y >= scene_->camera.height()))
+            st_.pixel.reset();
+        if (!statusError_) status("scene " + name + ": " + scene_->description);
+        return true;
+    } catch (const std::exception& e) {
+        status(e.what(), true);
+        return false;
+    }
+}
+
+std::string GuiApp::applyState(const GuiState& s) {
+    try {
+        (void)techniqueMask(s.settings);
+    } catch (const std::exception& e) {
+        return std::string("techniques: ") + e.what();
+    }
+    std::shared_ptr<const Scene> scene = scene_;
+    if (!scene_ || s.scene != st_.scene || s.width != st_.width || s.height != st_.height || s.camera != st_.camera) {
+        try {
+            scene = readScene(s.scene, s.width, s.height, s.camera);
+        } catch (const std::exception& e) {
+            return e.what();
+        }
+    }
+    st_ = s;
+    scene_ = scene;
+    session_->setScene(scene_, st_.settings);
+    session_->setTarget(st_.targetSpp, st_.targetSeconds);
+    session_->setPaused(st_.paused);
+    sceneView_.setScene(scene_);
+    orbit_ = st_.orbit ? *st_.orbit : viz::defaultOrbit(*scene_);
+    if (st_.pixel && (st_.pixel->x < 0 || st_.pixel->y < 0 || st_.pixel->x >= scene_->camera.width() ||
+                      st_.pixel->y >= scene_->camera.height()))
+        st_.pixel.reset();
+    techniquesField_ = st_.settings.techniques;
+    sceneField_ = st_.scene;
+    record_.reset();
+    recordSample_ = ~0ull;
+    toneMapDirty_ = true;
+    applyLayout_ = true;
+    return "";
+}
+
+GuiState GuiApp::state() const {
+    GuiState s = st_;
+    s.orbit = orbit_;
+    return s;
+}
+
+std::string GuiApp::loadStateFile(const std::string& path) {
+    try {
+        GuiState s = loadState(path);
+        std::string err = applyState(s);
+        if (!err.empty()) {
+            status(path + ": " + err + " (state kept)", true);
+            return err;
+        }
+        status("loaded state " + path);
+        return "";
+    } catch (const std::exception& e) {
+        status(std::string(e.what()) + " (state kept)", true);
+        return e.what();
+    }
+}
+
+std::string GuiApp::saveStateFile(const std::string& path) {
+    try {
+        saveState(path, state());
+        status("saved state " + path);
+        return "";
+    } catch (const std::exception& e) {
+        status(e.what(), true);
+        return e.what();
+    }
+}
+
+void GuiApp::applySettings(const RenderSettings& s) {
+    try {
+        session_->setSettings(s);
+        st_.settings = s;
+        techniquesField_ = s.techniques;
+        record_.reset();
+        recordSample_ = ~0ull;
+    } catch (const std::exception& e) {
+        status(std::string("settings rejected: ") + e.what(), true);
+    }
+}
+
+TechniquePlan GuiApp::uiPlan() const {
+    return TechniquePlan(*scene_, st_.settings.maxLength, techniqueMask(st_.settings));
+}
+
+void GuiApp::setTechniques(const TechniqueMask& mask) {
+    RenderSettings s = st_.settings;
+    s.techniques = maskToString(mask, s.maxLength);
+    applySettings(s);
+}
+
+// Toggles a set of techniques at once: all on if any possible one is off, else all off.
+void GuiApp::toggleTechniques(const std::vector<Technique>& list) {
+    TechniqueMask mask = TechniqueMask::parse(st_.settings.techniques, st_.settings.maxLength);
+    TechniquePlan plan = uiPlan();
+    bool allOn = true;
+    for (const Technique& t : list)
+        if (plan.info(t.s, t.t).possible && !mask.enabled(t.s, t.t)) allOn = false;
+    for (const Technique& t : list) mask.set(t.s, t.t, !allOn);
+    setTechniques(mask);
+}
+
+void GuiApp::selectPixel(glm::ivec2 p) {
+    if (!scene_ || p.x < 0 || p.y < 0 || p.x >= scene_->camera.width() || p.y >= scene_->camera.height()) return;
+    st_.pixel = p;
+    st_.step = -1;
+}
+
+// The first sample after the current one where technique (s,t) contributes (w f/p != 0).
+void GuiApp::findSample(const Technique& want) {
+    if (!st_.pixel) {
+        status("click a pixel in the render view first", true);
+        return;
+    }
+    PathRecord rec;
+    auto start = std::chrono::steady_clock::now();
+    for (uint64_t i = st_.sample + 1, n = 0; n < 100000; ++i, ++n) {
+        if (!session_->inspect(st_.pixel->x, st_.pixel->y, i, rec)) return;
+        for (const TechniqueRecord& t : rec.techniques)
+            if (t.st == want && !isBlack(t.weighted)) {
+                st_.sample = i;
+                st_.step = -1;
+                status("sample " + std::to_string(i) + ": " + techniqueName(want) + " contributes");
+                return;
+            }
+        if (std::chrono::steady_clock::now() - start > std::chrono::milliseconds(250)) {
+            status("no sample in " + std::to_string(st_.sample + 1) + ".." + std::to_string(i) + " with a non-zero " +
+                       techniqueName(want) + " (searched 0.25 s)",
+                   true);
+            return;
+        }
+    }
+    status("no sample with a non-zero " + techniqueName(want) + " in 100000 samples", true);
+}
+
+int GuiApp::thumbnailFactor() const {
+    if (!scene_) return 1;
+    int m = std::max(scene_->camera.width(), scene_->camera.height());
+    return std::max(1, (m + thumbnailSize_ - 1) / thumbnailSize_);
+}
+
+void GuiApp::requestTechniqueImages() {
+    if (!scene_) return;
+    TechniqueImageRequest req;
+    req.kind = st_.gridKind;
+    req.factor = thumbnailFactor();
+    TechniquePlan plan = uiPlan();
+    for (const TechniqueInfo& i : plan.all())
+        if (i.possible && i.enabled) req.thumbnails.push_back(i.st);
+    req.large = st_.largeTechnique;
+    session_->requestTechniqueImages(req);
+}
+
+void GuiApp::update() {
+    requestTechniqueImages();
+    snap_ = session_->snapshot();
+    const SessionSnapshot& s = *snap_;
+    if (toneMapDirty_ || s.stats.generation != shownGeneration_ || s.stats.spp != shownSpp_) {
+        renderView_.update(s.image, st_.toneMap);
+        ++displayVersion_;
+        shownGeneration_ = s.stats.generation;
+        shownSpp_ = s.stats.spp;
+    }
+    // Technique images change only when the session took new ones (techniqueSpp,
+    // request, restart); other snapshots carry the previous ones along.
+    if (toneMapDirty_ || s.techniqueSpp != shownTechniqueSpp_ || s.stats.generation != shownTechniqueGeneration_ ||
+        !(s.request == shownRequest_)) {
+        grid_.update(s.thumbnails, st_.toneMap);
+        if (s.large) {
+            if (s.large->kind == Film::TechniqueImage::Weight) largeView_.show(viz::weightColours(s.large->image));
+            else largeView_.update(s.large->image, st_.toneMap);
+        }
+        ++displayVersion_;
+        shownTechniqueSpp_ = s.techniqueSpp;
+        shownTechniqueGeneration_ = s.stats.generation;
+        shownRequest_ = s.request;
+    }
+    toneMapDirty_ = false;
+    // The inspected sample, replayed with the session's scene and settings.
+    if (st_.pixel && (*st_.pixel != recordPixel_ || st_.sample != recordSample_ || s.stats.generation != recordGeneration_)) {
+        PathRecord rec;
+        if (session_->inspect(st_.pixel->x, st_.pixel->y, st_.sample, rec)) {
+            record_ = std::move(rec);
+            steps_ = viz::pathSteps(*record_);
+            if (st_.step >= int(steps_.size())) st_.step = -1;
+        } else {
+            record_.reset();
+            steps_.clear();
+        }
+        recordPixel_ = *st_.pixel;
+        recordSample_ = st_.sample;
+        recordGeneration_ = s.stats.generation;
+    }
+    if (!st_.pixel) {
+        record_.reset();
+        steps_.clear();
+        recordPixel_ = {-1, -1};
+    }
+}
+
+void GuiApp::drawSceneInto(viz::Canvas& c, const viz::Rect& area, int fbHeight, bool labels) {
+    viz::PathReveal reveal;
+    viz::PathOverlay overlay;
+    if (record_) {
+        reveal = viz::revealSteps(*record_, steps_, st_.step);
+        overlay.record = &*record_;
+        overlay.reveal = &reveal;
+    }
+    overlay.highlight = hovered_;
+    overlay.labels = labels;
+    viz::SceneViewOptions opt;
+    opt.cutaway = st_.cutaway;
+    projected_ = sceneView_.draw(c, area, fbHeight, orbit_, opt, overlay);
+}
+
+namespace {
+std::string mega(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f M", v * 1e-6);
+    return buf;
+}
+std::vector<std::string> renderInfo(const SessionSnapshot& s, const std::string& scene) {
+    const SessionStats& st = s.stats;
+    char line[256];
+    std::snprintf(line, sizeof line, "%s  %s %s  k<=%d%s", scene.c_str(), algorithmName(s.settings.algorithm),
+                  heuristicName(s.settings.heuristic), s.settings.maxLength, s.settings.russianRoulette ? "  RR" : "");
+    std::vector<std::string> out{line};
+    std::snprintf(line, sizeof line, "%llu spp  %.2f s  %s samples/s  %s rays/s  (%s)", (unsigned long long)st.spp,
+                  st.seconds, mega(st.samplesPerSecond).c_str(), mega(st.raysPerSecond).c_str(), sessionStateName(st.state));
+    out.push_back(line);
+    return out;
+}
+}  // namespace
+
+void GuiApp::layoutGrid() {
+    const int f = thumbnailFactor();
+    const int tw = (scene_->camera.width() + f - 1) / f, th = (scene_->camera.height() + f - 1) / f;
+    gridLayout_ = viz::gridLayout(st_.settings.maxLength, tw, th, st_.gridKind == Film::TechniqueImage::Weight);
+}
+
+void GuiApp::drawGridInto(viz::Canvas& c) {
+    std::string title = std::string("techniques (s,t): ") + viz::techniqueImageName(st_.gridKind) + " images, " +
+                        std::to_string(snap_->techniqueSpp) + " spp";
+    grid_.draw(c, gridLayout_, uiPlan(), st_.gridKind, title, hovered_);
+}
+
+viz::Rgba8Image GuiApp::drawPanel(Panel p, int width, int height) {
+    viz::Canvas& c = *canvas_;
+    const viz::Colour text(0.92f, 0.92f, 0.92f, 1.f);
+    switch (p) {
+    case Panel::Render: {
+        std::vector<std::string> info = renderInfo(*snap_, st_.scene);
+        viz::RenderPanelLayout l = viz::renderPanelLayout(renderView_.imageWidth(), renderView_.imageHeight(), info, st_.toneMap);
+        exportFb_.resize(l.width, l.height);
+        exportFb_.bind();
+        c.begin(l.width, l.height);
+        viz::ImageViewport vp;  // 1:1, whole image
+        vp.zoom = 1.f;
+        viz::drawRenderPanel(c, l, renderView_, vp, st_.toneMap, info, st_.pixel);
+        c.end();
+        return exportFb_.read();
+    }
+    case Panel::Scene: {
+        int w = width > 0 ? width : 960, h = height > 0 ? height : 720;
+        exportFb_.resize(w, h);
+        exportFb_.bind();
+        c.begin(w, h);
+        drawSceneInto(c, {0, 0, float(w), float(h)}, h, true);
+        c.end();
+        return exportFb_.read();
+    }
+    case Panel::Grid: {
+        layoutGrid();
+        exportFb_.resize(gridLayout_.width, gridLayout_.height);
+        exportFb_.bind();
+        c.begin(gridLayout_.width, gridLayout_.height);
+        drawGridInto(c);
+        c.end();
+        return exportFb_.read();
+    }
+    case Panel::Inspector: {
+        // The 3D view with the path on the left, the steps on the right, the tables below.
+        const int viewW = 900, viewH = 640, scale = 2;
+        viz::TextTable vt, tt;
+        if (record_) {
+            vt = viz::vertexTable(*record_);
+            tt = viz::techniqueTable(*record_);
+        }
+        auto tableWidth = [&](const viz::TextTable& t) {
+            std::vector<float> w(t.header.size(), 0.f);
+            for (size_t i = 0; i < t.header.size(); ++i) w[i] = viz::Canvas::textWidth(t.header[i], scale);
+            for (auto& r : t.rows)
+                for (size_t i = 0; i < std::min(r.size(), w.size()); ++i) w[i] = std::max(w[i], viz::Canvas::textWidth(r[i], scale));
+            float sum = 0;
+            for (float x : w) sum += x + 6.f * scale;
+            return sum;
+        };
+        const float lineH = viz::Canvas::textHeight(scale) + 3.f * scale;
+        float stepsW = 0;
+        for (auto& s : steps_) stepsW = std::max(stepsW, viz::Canvas::textWidth("> 00 " + s.title, scale));
+        int w = int(std::max({float(viewW) + 20.f + stepsW + 20.f, tableWidth(vt) + 20.f, tableWidth(tt) + 20.f, 1200.f}));
+        float stepsH = 40.f + lineH * float(steps_.size() + 3);
+        float top = std::max(float(viewH), stepsH) + 10.f;
+        int h = int(top + 3 * lineH + lineH * float(vt.rows.size() + tt.rows.size() + 2) + 16.f);
+        if (record_) h += int(lineH * float(record_->techniques.size() + 2));
+        exportFb_.resize(w, h);
+        exportFb_.bind();
+        glClearColor(0.10f, 0.10f, 0.11f, 1.f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        c.begin(w, h);
+        drawSceneInto(c, {0, 0, float(viewW), float(viewH)}, h, true);
+        float x = float(viewW) + 20.f, y = 10.f;
+        if (!record_) {
+            c.text(x, y, st_.pixel ? "pixel outside the image" : "no pixel selected (--pixel X,Y)", scale, text);
+        } else {
+            char head[160];
+            std::snprintf(head, sizeof head, "pixel %d,%d  sample %llu  (%s)", record_->pixelX, record_->pixelY,
+                          (unsigned long long)record_->sampleIndex, algorithmName(st_.settings.algorithm));
+            c.text(x, y, head, scale, text);
+            y += lineH * 1.5f;
+            viz::PathReveal rv = viz::revealSteps(*record_, steps_, st_.step);
+            for (size_t i = 0; i < steps_.size(); ++i) {
+                bool shown = int(i) <= rv.current;
+                std::string line = (int(i) == rv.current ? "> " : "  ") + std::to_string(i) + " " + steps_[i].title;
+                c.text(x, y, line, scale, shown ? text : viz::Colour(0.5f, 0.5f, 0.5f, 1.f));
+                y += lineH;
+            }
+            if (rv.current >= 0) {
+                y += lineH * 0.5f;
+                c.text(x, y, steps_[size_t(rv.current)].detail, scale, viz::Colour(1.f, 0.9f, 0.5f, 1.f));
+            }
+            y = top;
+            c.text(10.f, y, "vertices (pdfs in area measure)", scale, text);
+            y += lineH;
+            y += viz::drawTable(c, 10.f, y, vt, scale) + lineH * 0.5f;
+            c.text(10.f, y, "techniques (the renderer's numbers)", scale, text);
+            y += lineH;
+            int hi = -1;
+            if (rv.currentTechnique >= 0) hi = rv.currentTechnique;
+            y += viz::drawTable(c, 10.f, y, tt, scale, hi) + lineH * 0.5f;
+            c.text(10.f, y, "competing techniques' densities p_j (j = number of light vertices)", scale, text);
+            y += lineH;
+            for (const TechniqueRecord& t : record_->techniques) {
+                c.text(10.f, y, "(" + std::to_string(t.st.s) + "," + std::to_string(t.st.t) + ")  " + viz::densityList(t), scale, text);
+                y += lineH;
+            }
+        }
+        c.end();
+        return exportFb_.read();
+    }
+    }
+    return {};
+}
+
+void GuiApp::exportPanel(Panel p) {
+    try {
+        std::filesystem::create_directories(exportDir_);
+        std::string path = exportDir_ + "/panel-" + panelName(p) + ".png";
+        viz::writePng(path, drawPanel(p));
+        status("exported " + path);
+    } catch (const std::exception& e) {
+        status(e.what(), true);
+    }
+}
+
+}  // namespace pl::app

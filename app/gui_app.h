@@ -1,0 +1,135 @@
+// The PathLab window's contents, independent of GLFW: Dear ImGui windows
+// around the viz/ panels (render view, scene view, technique grid, path
+// inspector), the controls and the statistics, all talking to one
+// RenderSession. The GLFW loop (gui_window.cpp) and the headless screenshot
+// (screenshot_command.cpp) both drive it: call frame() between
+// ImGui::NewFrame() and ImGui::Render() with an OpenGL 3.3 context current.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+#include "gui_state.h"
+#include "renderer/render_session.h"
+#include "viz/canvas.h"
+#include "viz/gl_resources.h"
+#include "viz/path_steps.h"
+#include "viz/render_view.h"
+#include "viz/scene_view.h"
+#include "viz/technique_grid.h"
+
+namespace pl::app {
+
+enum class Panel { Render, Scene, Grid, Inspector };
+const char* panelName(Panel p);  // "render", "scene", "grid", "inspector"
+bool parsePanel(const std::string& name, Panel& out);
+
+class GuiApp {
+public:
+    // Loads the state's scene; throws std::runtime_error when it cannot.
+    // `background`: render at a lower OS priority than the UI (the window).
+    GuiApp(const GuiState& state, int threads, bool background = false);
+    ~GuiApp();
+
+    void frame();  // one UI frame (Dear ImGui windows + shortcuts)
+    bool wantsQuit() const { return quit_; }
+
+    // Applies a state (scene, settings, views). On failure returns the
+    // message and keeps the current state.
+    std::string applyState(const GuiState& s);
+    GuiState state() const;
+    std::string loadStateFile(const std::string& path);  // "" or the error (state kept)
+    std::string saveStateFile(const std::string& path);
+
+    RenderSession& session() { return *session_; }
+    const Scene& scene() const { return *scene_; }
+    // Pulls the latest snapshot and, when the inspected pixel or sample changed,
+    // replays the sample. frame() calls it; headless code calls it directly.
+    void update();
+    // A panel drawn offscreen at its natural size (or width x height where that applies).
+    viz::Rgba8Image drawPanel(Panel p, int width = 0, int height = 0);
+    const PathRecord* record() const { return record_ ? &*record_ : nullptr; }
+    const viz::OrbitCamera& orbit() const { return orbit_; }
+    // Grid thumbnails: each is the mean of factor x factor pixels.
+    int thumbnailFactor() const;
+
+    // Set by shortcuts/buttons; the window loop writes the PNG after drawing.
+    std::optional<std::string> takeWindowExport();
+    void status(const std::string& message, bool error = false);
+    const std::string& lastStatus() const { return status_; }
+
+private:
+    // Windows (gui_windows.cpp)
+    void controlsWindow();
+    void renderWindow();
+    void sceneWindow();
+    void gridWindow();
+    void inspectorWindow();
+    void statsWindow();
+    void helpWindow();
+    void largeTechniqueWindow();
+    void shortcuts();
+
+    // Commands
+    bool loadScene(const std::string& name, int width, int height);
+    // Loads and commits a scene; throws std::runtime_error. Warnings go to the status line.
+    std::shared_ptr<const Scene> readScene(const std::string& name, int width, int height, const std::string& camera);
+    void applySettings(const RenderSettings& s);
+    void setTechniques(const TechniqueMask& mask);
+    void toggleTechniques(const std::vector<Technique>& list);
+    void selectPixel(glm::ivec2 p);
+    void findSample(const Technique& st);
+    void exportPanel(Panel p);
+    void layoutGrid();
+    void drawGridInto(viz::Canvas& c);
+    void drawSceneInto(viz::Canvas& c, const viz::Rect& area, int fbHeight, bool labels);
+    void requestTechniqueImages();
+    TechniquePlan uiPlan() const;  // the techniques as currently set (before the render restarts)
+
+    GuiState st_;
+    std::shared_ptr<const Scene> scene_;
+    std::unique_ptr<RenderSession> session_;
+    std::shared_ptr<const SessionSnapshot> snap_;
+    uint64_t shownGeneration_ = ~0ull, shownSpp_ = ~0ull, shownTechniqueSpp_ = ~0ull;
+    uint64_t shownTechniqueGeneration_ = ~0ull;
+    TechniqueImageRequest shownRequest_;
+    bool toneMapDirty_ = true;
+    uint64_t displayVersion_ = 0;  // +1 whenever a displayed image is uploaded again
+    // What each window's framebuffer shows; redrawn only when this changes (software GL is slow).
+    std::string renderKey_, sceneKey_, gridKey_, largeKey_;
+
+    viz::OrbitCamera orbit_;
+    std::unique_ptr<viz::Canvas> canvas_;
+    viz::RenderView renderView_, largeView_;
+    viz::SceneView sceneView_;
+    viz::TechniqueGrid grid_;
+    viz::Framebuffer renderFb_, sceneFb_, gridFb_, largeFb_, exportFb_;
+    viz::ProjectedPath projected_;
+    viz::GridLayout gridLayout_;
+
+    // Path inspector
+    std::optional<PathRecord> record_;
+    std::vector<viz::PathStep> steps_;
+    glm::ivec2 recordPixel_{-1, -1};
+    uint64_t recordSample_ = ~0ull, recordGeneration_ = ~0ull;
+    std::optional<Technique> hovered_;     // grid cell / table row / 3D connection under the mouse
+    std::optional<Technique> nextHovered_;
+    Technique findTechnique_{1, 2};
+
+    // UI bits
+    std::string sceneField_, stateField_ = "pathlab-state.json", exportDir_ = "pathlab-output";
+    std::string techniquesField_;
+    int thumbnailSize_ = 64;
+    int maxLengthField_ = 10;  // the slider's value while it is dragged
+    bool showHelp_ = false, showStats_ = true, quit_ = false;
+    Panel focusedPanel_ = Panel::Render;
+    std::optional<std::string> windowExport_;
+    std::string status_;
+    bool statusError_ = false;
+    bool applyLayout_ = true;  // place the windows from st_.layout (or the default) next frame
+};
+
+// "all", or "all,-s1t2,..." / "none,s0t2,..." (whichever is shorter).
+std::string maskToString(const TechniqueMask& mask, int maxLength);
+
+}  // namespace pl::app

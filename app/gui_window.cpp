@@ -1,0 +1,211 @@
+// `pathlab gui`: the GLFW window and its frame loop around GuiApp, and the
+// headless fallback when there is no display.
+#include "gui_commands.h"
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+#include "gui_commands.h"
+#include "gui_style.h"
+#include "renderer/image.h"
+#include "scenes/scene_library.h"
+#include "viz/headless_context.h"
+
+namespace pl::app {
+
+namespace {
+// GLFW reports errors through a C callback without a user pointer.
+std::string glfwLastError;
+void glfwError(int code, const char* text) { glfwLastError = text ? text : ("GLFW error " + std::to_string(code)); }
+}  // namespace
+
+int headlessFallback(const GuiOptions& o, const std::string& why) {
+    const std::string dir = "pathlab-output";
+    std::fprintf(stderr, "pathlab: %s: rendering %s headless into %s/ instead (see 'pathlab screenshot --help')\n",
+                 why.c_str(), o.state.scene.c_str(), dir.c_str());
+    std::filesystem::create_directories(dir);
+    GuiState st = o.state;
+    st.targetSpp = st.targetSpp > 0 ? st.targetSpp : 16;
+    st.targetSeconds = 0;
+    st.paused = false;
+    std::string base = dir + "/" + std::filesystem::path(st.scene).stem().string();
+    auto writeRender = [&](const SessionSnapshot& s) {
+        writeImage(base + ".png", s.image);
+        writeImage(base + ".exr", s.image);
+        std::printf("image: %s and %s.exr (%llu spp at %dx%d, %s %s, %.1f s)\n", (base + ".png").c_str(), base.c_str(),
+                    (unsigned long long)s.stats.spp, s.stats.width, s.stats.height, algorithmName(s.settings.algorithm),
+                    heuristicName(s.settings.heuristic), s.stats.seconds);
+    };
+    std::unique_ptr<viz::HeadlessContext> gl;
+    std::string glError;
+    try {
+        gl = std::make_unique<viz::HeadlessContext>();
+    } catch (const std::exception& e) {
+        glError = e.what();
+    }
+    if (!gl) {  // no OpenGL at all: the render only
+        RenderSession session(o.threads);
+        session.setScene(std::make_shared<const Scene>(scenes::loadScene(st.scene, st.width, st.height)), st.settings);
+        session.setTarget(st.targetSpp, 0);
+        session.waitUntilIdle(3600.0);
+        writeRender(*session.snapshot());
+        std::printf("window screenshot: skipped (%s)\n", glError.c_str());
+        return 0;
+    }
+    GuiApp app(st, o.threads);
+    app.update();
+    app.session().waitUntilIdle(3600.0);
+    app.update();
+    writeRender(*app.session().snapshot());
+    std::string window = dir + "/window.png";
+    viz::writePng(window, drawWindowOffscreen(app, o.windowWidth, o.windowHeight, 3, 1.f));
+    std::printf("window screenshot: %s (%s)\n", window.c_str(), gl->description().c_str());
+    return 0;
+}
+
+int guiCommand(const GuiOptions& o) {
+    const char* x11 = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!x11 || !*x11) && (!wayland || !*wayland)) return headlessFallback(o, "no display (DISPLAY and WAYLAND_DISPLAY are unset)");
+    glfwSetErrorCallback(glfwError);
+    if (!glfwInit()) return headlessFallback(o, "cannot open the display (" + glfwLastError + ")");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(o.windowWidth, o.windowHeight, "PathLab", nullptr, nullptr);
+    if (!window) {
+        std::string why = glfwLastError;
+        glfwTerminate();
+        return headlessFallback(o, "cannot create an OpenGL 3.3 window (" + why + ")");
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+    float scale = o.uiScale;
+    if (!(scale > 0.f)) {
+        float sx = 1.f, sy = 1.f;
+        glfwGetWindowContentScale(window, &sx, &sy);
+        scale = std::clamp(sx, 1.f, 3.f);
+    }
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // the layout lives in the state file
+    setupImGuiStyle(scale);
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330");
+
+    int code = 0;
+    {
+        std::unique_ptr<GuiApp> app;
+        try {
+            app = std::make_unique<GuiApp>(o.state, o.threads, true);
+        } catch (...) {
+            ImGui_ImplOpenGL3_Shutdown();
+            ImGui_ImplGlfw_Shutdown();
+            ImGui::DestroyContext();
+            glfwDestroyWindow(window);
+            glfwTerminate();
+            throw;
+        }
+        using Clock = std::chrono::steady_clock;
+        auto last = Clock::now();
+        double maxInterval = 0, sumInterval = 0;
+        int counted = 0;
+        auto lastInput = Clock::now();
+        uint64_t lastSpp = ~0ull;
+        int frames = 0;
+        while (!glfwWindowShouldClose(window) && !app->wantsQuit()) {
+            // Pacing: a frame every ~25 ms while the user interacts or the image
+            // changes; when idle, sleep until an event (at most 100 ms), so that a
+            // software-rendered UI leaves the cores to the renderer.
+            const uint64_t spp = app->session().snapshot()->stats.spp;
+            const bool busy = Clock::now() - lastInput < std::chrono::seconds(1) || spp != lastSpp || o.frames > 0;
+            lastSpp = spp;
+            if (busy) glfwPollEvents();
+            else glfwWaitEventsTimeout(0.1);
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            {
+                ImGuiIO& io = ImGui::GetIO();
+                if (io.MouseDelta.x != 0.f || io.MouseDelta.y != 0.f || io.MouseWheel != 0.f || ImGui::IsAnyMouseDown() ||
+                    io.InputQueueCharacters.Size > 0 || ImGui::IsAnyItemActive())
+                    lastInput = Clock::now();
+                for (bool down : io.KeysDown)
+                    if (down) lastInput = Clock::now();
+            }
+            app->frame();
+            ImGui::Render();
+            int fw, fh;
+            glfwGetFramebufferSize(window, &fw, &fh);
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, fw, fh);
+            glClearColor(0.06f, 0.06f, 0.07f, 1.f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            ++frames;
+            const bool lastFrame = o.frames > 0 && frames >= o.frames;
+            std::optional<std::string> exportPath = app->takeWindowExport();
+            if (lastFrame && !o.screenshot.empty()) exportPath = o.screenshot;
+            if (exportPath) {
+                glReadBuffer(GL_BACK);
+                try {
+                    std::filesystem::path dir = std::filesystem::path(*exportPath).parent_path();
+                    if (!dir.empty()) std::filesystem::create_directories(dir);
+                    viz::writePng(*exportPath, viz::readFramebuffer(fw, fh));
+                    app->status("exported " + *exportPath);
+                } catch (const std::exception& e) {
+                    app->status(e.what(), true);
+                    if (lastFrame) {
+                        std::fprintf(stderr, "pathlab: %s\n", e.what());
+                        code = 2;
+                    }
+                }
+            }
+            glfwSwapBuffers(window);
+            // At most 40 frames per second.
+            auto now = Clock::now();
+            double ms = std::chrono::duration<double, std::milli>(now - last).count();
+            if (ms < 25.0) {
+                std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(25.0 - ms));
+                now = Clock::now();
+                ms = std::chrono::duration<double, std::milli>(now - last).count();
+            }
+            if (frames > 1 && !exportPath) {  // a PNG export is not a UI frame
+                maxInterval = std::max(maxInterval, ms);
+                sumInterval += ms;
+                ++counted;
+            }
+            last = now;
+            if (lastFrame) break;
+        }
+        if (!o.saveState.empty()) {
+            std::string err = app->saveStateFile(o.saveState);
+            if (!err.empty()) {
+                std::fprintf(stderr, "pathlab: %s\n", err.c_str());
+                code = 2;
+            }
+        }
+        if (o.frames > 0) {
+            const SessionStats& st = app->session().snapshot()->stats;
+            std::printf("gui: %d frames, frame interval mean %.1f ms, max %.1f ms; render %llu spp (%s)\n", frames,
+                        counted > 0 ? sumInterval / counted : 0.0, maxInterval, (unsigned long long)st.spp,
+                        sessionStateName(st.state));
+            if (!o.screenshot.empty() && code == 0) std::printf("screenshot: %s\n", o.screenshot.c_str());
+        }
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return code;
+}
+
+}  // namespace pl::app

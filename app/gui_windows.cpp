@@ -1,0 +1,619 @@
+// The Dear ImGui windows of the PathLab GUI (see gui_app.h).
+#include <imgui.h>
+#include <imgui_stdlib.h>
+#include <cmath>
+#include "gui_app.h"
+#include "gui_shortcuts.h"
+#include "scenes/scene_library.h"
+#include "viz/inspector_table.h"
+
+namespace pl::app {
+
+namespace {
+const ImVec4 kErrorColour(1.f, 0.45f, 0.4f, 1.f);
+const ImVec4 kWarnColour(1.f, 0.75f, 0.3f, 1.f);
+const ImVec4 kDimColour(0.6f, 0.6f, 0.6f, 1.f);
+
+ImTextureID textureId(GLuint t) { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(t)); }
+
+// Draws a framebuffer's texture as an ImGui image (GL rows are bottom-up).
+void framebufferImage(const viz::Framebuffer& fb) {
+    ImGui::Image(textureId(fb.texture()), ImVec2(float(fb.width()), float(fb.height())), ImVec2(0, 1), ImVec2(1, 0));
+}
+
+glm::vec2 mouseInItem() {
+    ImVec2 m = ImGui::GetMousePos(), o = ImGui::GetItemRectMin();
+    return {m.x - o.x, m.y - o.y};
+}
+
+// A text key of everything a panel's picture depends on.
+template <class... A>
+std::string key(const char* fmt, A... a) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, fmt, a...);
+    return buf;
+}
+
+std::string counterText(const SampleCounters& c) {
+    return "NaN " + std::to_string(c.nan) + "  Inf " + std::to_string(c.inf) + "  negative " + std::to_string(c.negative);
+}
+}  // namespace
+
+// Places a window: from the loaded layout, else the default (fractions of the display).
+static bool beginPanel(GuiState& st, bool apply, const char* name, ImVec2 pos, ImVec2 size, bool* open = nullptr,
+                       ImGuiWindowFlags flags = 0) {
+    ImVec2 d = ImGui::GetIO().DisplaySize;
+    if (apply) {
+        auto it = st.layout.find(name);
+        if (it != st.layout.end() && it->second.size.x > 0) {
+            ImGui::SetNextWindowPos(ImVec2(it->second.pos.x, it->second.pos.y), ImGuiCond_Always);
+            ImGui::SetNextWindowSize(ImVec2(it->second.size.x, it->second.size.y), ImGuiCond_Always);
+            if (open) *open = it->second.open;
+        } else {
+            ImGui::SetNextWindowPos(ImVec2(pos.x * d.x, pos.y * d.y), ImGuiCond_Always);
+            ImGui::SetNextWindowSize(ImVec2(size.x * d.x, size.y * d.y), ImGuiCond_Always);
+        }
+    }
+    if (open && !*open) {
+        st.layout[name].open = false;
+        return false;
+    }
+    bool visible = ImGui::Begin(name, open, flags);
+    ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
+    st.layout[name] = {{p.x, p.y}, {s.x, s.y}, open ? *open : true};
+    return visible;
+}
+
+void GuiApp::frame() {
+    update();
+    nextHovered_.reset();
+    controlsWindow();
+    renderWindow();
+    sceneWindow();
+    gridWindow();
+    inspectorWindow();
+    largeTechniqueWindow();
+    helpWindow();
+    shortcuts();
+    hovered_ = nextHovered_;
+    applyLayout_ = false;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void GuiApp::controlsWindow() {
+    if (!beginPanel(st_, applyLayout_, "Controls", {0.f, 0.f}, {0.2f, 1.f})) {
+        ImGui::End();
+        return;
+    }
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.5f);  // room for the labels
+    // Scene
+    ImGui::TextUnformatted("Scene");
+    if (ImGui::BeginCombo("built-in", st_.scene.c_str())) {
+        for (const auto& e : scenes::builtinScenes())
+            if (ImGui::Selectable(e.name.c_str(), e.name == st_.scene)) {
+                if (loadScene(e.name, st_.width, st_.height)) sceneField_ = e.name;
+            } else if (ImGui::IsItemHovered()) {
+                ImGui::BeginTooltip();
+                ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.f);
+                ImGui::TextUnformatted(e.summary.c_str());
+                ImGui::PopTextWrapPos();
+                ImGui::EndTooltip();
+            }
+        ImGui::EndCombo();
+    }
+    ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 3.5f);
+    ImGui::InputText("##file", &sceneField_);
+    ImGui::SameLine();
+    if (ImGui::Button("load")) loadScene(sceneField_, st_.width, st_.height);
+    if (scene_ && ImGui::IsItemHovered()) ImGui::SetTooltip("a built-in name (with :params) or a .gltf/.glb file");
+
+    // Render settings: every change restarts the accumulation.
+    ImGui::Separator();
+    ImGui::TextUnformatted("Render");
+    RenderSettings s = st_.settings;
+    bool changed = false;
+    int algo = int(s.algorithm);
+    changed |= ImGui::RadioButton("PT", &algo, int(Algorithm::PT));
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("LT", &algo, int(Algorithm::LT));
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("BPT", &algo, int(Algorithm::BPT));
+    s.algorithm = Algorithm(algo);
+    int mis = int(s.heuristic);
+    changed |= ImGui::RadioButton("balance", &mis, int(MisHeuristic::Balance));
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("power", &mis, int(MisHeuristic::Power));
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("uniform", &mis, int(MisHeuristic::Uniform));
+    s.heuristic = MisHeuristic(mis);
+    if (!ImGui::IsAnyItemActive()) maxLengthField_ = s.maxLength;
+    ImGui::SliderInt("max length k", &maxLengthField_, 1, 20);
+    if (ImGui::IsItemDeactivatedAfterEdit()) {  // restart once, on release
+        s.maxLength = maxLengthField_;
+        changed = true;
+    }
+    changed |= ImGui::Checkbox("Russian roulette", &s.russianRoulette);
+    changed |= ImGui::Checkbox("explicit MIS weights", &s.explicitMis);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("weights from the definition instead of the recursive dVCM/dVC");
+    ImGui::InputScalar("seed", ImGuiDataType_U64, &s.seed);
+    if (ImGui::IsItemDeactivatedAfterEdit()) changed = true;
+    ImGui::InputText("techniques", &techniquesField_);
+    if (ImGui::IsItemDeactivatedAfterEdit()) {
+        try {
+            (void)TechniqueMask::parse(techniquesField_, s.maxLength);
+            s.techniques = techniquesField_;
+            changed = true;
+        } catch (const std::exception& e) {
+            status(std::string("techniques: ") + e.what(), true);
+        }
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("all, none, sN, tN, kN, sNtM, -item (e.g. all,-s0t3)");
+    if (changed) applySettings(s);
+    if (scene_) {
+        std::string warn = viz::uncoveredWarning(uiPlan());
+        if (!warn.empty()) ImGui::TextColored(kErrorColour, "%s", warn.c_str());
+    }
+
+    ImGui::Separator();
+    if (ImGui::Button(st_.paused ? "resume (space)" : "pause (space)")) {
+        st_.paused = !st_.paused;
+        session_->setPaused(st_.paused);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("reset (R)")) session_->reset();
+    int spp = st_.targetSpp;
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::InputInt("target spp", &spp, 0, 0)) {
+        st_.targetSpp = std::max(0, spp);
+        session_->setTarget(st_.targetSpp, st_.targetSeconds);
+    }
+    double secs = st_.targetSeconds;
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::InputDouble("target s", &secs, 0, 0, "%.1f")) {
+        st_.targetSeconds = std::max(0.0, secs);
+        session_->setTarget(st_.targetSpp, st_.targetSeconds);
+    }
+
+    ImGui::Separator();
+    ImGui::TextUnformatted("Display");
+    if (ImGui::SliderFloat("exposure", &st_.toneMap.exposure, -12.f, 12.f, "%.1f stops")) toneMapDirty_ = true;
+    int mode = int(st_.toneMap.mode);
+    const char* modes[] = {"sRGB", "gamma 2.2", "linear", "false colour"};
+    if (ImGui::Combo("mode", &mode, modes, 4)) {
+        st_.toneMap.mode = viz::DisplayMode(mode);
+        toneMapDirty_ = true;
+    }
+    if (st_.toneMap.mode == viz::DisplayMode::FalseColour) {
+        float range[2] = {st_.toneMap.falseMin, st_.toneMap.falseMax};
+        if (ImGui::DragFloat2("log10 range", range, 0.05f, -20.f, 20.f, "%.1f") && range[1] > range[0]) {
+            st_.toneMap.falseMin = range[0];
+            st_.toneMap.falseMax = range[1];
+            toneMapDirty_ = true;
+        }
+    }
+    if (ImGui::Button("fit")) st_.viewport = {};
+    ImGui::SameLine();
+    if (ImGui::Button("1:1")) st_.viewport.zoom = 1.f;
+
+    ImGui::Separator();
+    ImGui::TextUnformatted("State and export");
+    ImGui::InputText("state file", &stateField_);
+    if (ImGui::Button("save (Ctrl+S)")) saveStateFile(stateField_);
+    ImGui::SameLine();
+    if (ImGui::Button("load (Ctrl+O)")) loadStateFile(stateField_);
+    ImGui::InputText("export dir", &exportDir_);
+    ImGui::TextUnformatted("export PNG:");
+    for (Panel p : {Panel::Render, Panel::Scene, Panel::Grid, Panel::Inspector}) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton(panelName(p))) exportPanel(p);
+    }
+    if (ImGui::SmallButton("the whole window (F12)")) windowExport_ = exportDir_ + "/window.png";
+    if (ImGui::Button("help (F1)")) showHelp_ = !showHelp_;
+
+    ImGui::Separator();
+    if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) statsWindow();
+    ImGui::PopItemWidth();
+    ImGui::Separator();
+    if (!status_.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, statusError_ ? kErrorColour : ImVec4(0.8f, 0.9f, 0.8f, 1.f));
+        ImGui::TextWrapped("%s", status_.c_str());
+        ImGui::PopStyleColor();
+    }
+    ImGui::End();
+}
+
+void GuiApp::statsWindow() {
+    const SessionStats& st = snap_->stats;
+    ImGui::Text("%s, generation %llu", sessionStateName(st.state), (unsigned long long)st.generation);
+    if (!st.error.empty()) ImGui::TextColored(kErrorColour, "%s", st.error.c_str());
+    ImGui::Text("%llu spp at %dx%d in %.2f s", (unsigned long long)st.spp, st.width, st.height, st.seconds);
+    ImGui::Text("%.3f M samples/s, %.2f M rays/s", st.samplesPerSecond * 1e-6, st.raysPerSecond * 1e-6);
+    ImGui::Text("%llu rays", (unsigned long long)st.rays);
+    ImGui::Text("technique buffers: %.1f MB (%zu techniques)", double(st.techniqueBytes) / (1024.0 * 1024.0),
+                st.perTechnique.size());
+    ImGui::Text("dropped samples: %s", counterText(st.total).c_str());
+    if (ImGui::TreeNode("per technique")) {
+        if (ImGui::BeginTable("counters", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit,
+                              ImVec2(0, 180))) {
+            ImGui::TableSetupColumn("(s,t)");
+            ImGui::TableSetupColumn("NaN");
+            ImGui::TableSetupColumn("Inf");
+            ImGui::TableSetupColumn("negative");
+            ImGui::TableHeadersRow();
+            for (const auto& [t, c] : st.perTechnique) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::Text("(%d,%d)", t.s, t.t);
+                ImGui::TableNextColumn();
+                ImGui::Text("%llu", (unsigned long long)c.nan);
+                ImGui::TableNextColumn();
+                ImGui::Text("%llu", (unsigned long long)c.inf);
+                ImGui::TableNextColumn();
+                ImGui::Text("%llu", (unsigned long long)c.negative);
+            }
+            ImGui::EndTable();
+        }
+        ImGui::TreePop();
+    }
+}
+
+void GuiApp::renderWindow() {
+    if (!beginPanel(st_, applyLayout_, "Render", {0.2f, 0.f}, {0.36f, 0.6f}, nullptr,
+                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows)) focusedPanel_ = Panel::Render;
+    for (const std::string& line : [&] {
+             const SessionStats& st = snap_->stats;
+             char buf[200];
+             std::snprintf(buf, sizeof buf, "%llu spp  %.1f s  %.3f M samples/s  %s", (unsigned long long)st.spp, st.seconds,
+                           st.samplesPerSecond * 1e-6, st.generation == 0 ? "starting" : sessionStateName(st.state));
+             return std::vector<std::string>{buf};
+         }())
+        ImGui::TextUnformatted(line.c_str());
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    int w = std::max(16, int(avail.x)), h = std::max(16, int(avail.y));
+    viz::Rect area{0, 0, float(w), float(h)};
+    std::string k = key("%llu %g %g %g %d %d %d %d", (unsigned long long)displayVersion_, st_.viewport.zoom, st_.viewport.centre.x,
+                        st_.viewport.centre.y, st_.pixel ? st_.pixel->x : -1, st_.pixel ? st_.pixel->y : -1, w, h);
+    if (k != renderKey_) {
+        renderFb_.resize(w, h);
+        renderFb_.bind();
+        viz::Canvas& c = *canvas_;
+        c.begin(w, h);
+        renderView_.draw(c, area, st_.viewport, st_.pixel);
+        c.end();
+        renderKey_ = k;
+    }
+    framebufferImage(renderFb_);
+    if (ImGui::IsItemHovered()) {
+        ImGuiIO& io = ImGui::GetIO();
+        glm::vec2 m = mouseInItem();
+        float z = renderView_.effectiveZoom(area, st_.viewport);
+        viz::Rect r = renderView_.imageRect(area, st_.viewport);
+        glm::vec2 centre = {(area.x0 + area.x1) * 0.5f, (area.y0 + area.y1) * 0.5f};
+        glm::vec2 imgPt = {(m.x - r.x0) / z, (m.y - r.y0) / z};
+        if (io.MouseWheel != 0.f) {  // zoom about the mouse
+            float nz = std::clamp(z * std::pow(1.25f, io.MouseWheel), 0.05f, 64.f);
+            st_.viewport.zoom = nz;
+            st_.viewport.centre = imgPt - (m - centre) / nz;
+        }
+        if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
+            if (st_.viewport.centre.x < 0) st_.viewport.centre = {renderView_.imageWidth() * 0.5f, renderView_.imageHeight() * 0.5f};
+            st_.viewport.zoom = z;
+            st_.viewport.centre -= glm::vec2(io.MouseDelta.x, io.MouseDelta.y) / z;
+        }
+        int px, py;
+        if (renderView_.toPixel(area, st_.viewport, m, px, py)) {
+            if (px < snap_->image.width && py < snap_->image.height) {
+                Rgb v = snap_->image.at(px, py);
+                ImGui::SetTooltip("pixel %d,%d\nmean over %llu spp: (%.5g %.5g %.5g)\nluminance %.5g\nclick: inspect this pixel",
+                                  px, py, (unsigned long long)snap_->stats.spp, v.x, v.y, v.z, luminance(v));
+            }
+            if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) selectPixel({px, py});
+        }
+    }
+    ImGui::End();
+}
+
+void GuiApp::sceneWindow() {
+    if (!beginPanel(st_, applyLayout_, "Scene", {0.56f, 0.f}, {0.44f, 0.6f}, nullptr,
+                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows)) focusedPanel_ = Panel::Scene;
+    if (ImGui::Button("reset view")) orbit_ = viz::defaultOrbit(*scene_);
+    ImGui::SameLine();
+    ImGui::Checkbox("cutaway (C)", &st_.cutaway);
+    ImGui::SameLine();
+    ImGui::TextColored(kDimColour, "drag: orbit, right-drag: pan, wheel: zoom");
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    int w = std::max(16, int(avail.x)), h = std::max(16, int(avail.y));
+    std::string k = key("%p %g %g %g %g %g %g %g %d %d %llu %llu %d %d %d %d %d %d", (const void*)scene_.get(), orbit_.target.x,
+                        orbit_.target.y, orbit_.target.z, orbit_.yaw, orbit_.pitch, orbit_.distance, orbit_.fovY,
+                        recordPixel_.x, recordPixel_.y, (unsigned long long)recordSample_, (unsigned long long)recordGeneration_,
+                        record_ ? st_.step : -2, hovered_ ? hovered_->s : -1, hovered_ ? hovered_->t : -1, int(st_.cutaway), w, h);
+    if (k != sceneKey_) {
+        sceneFb_.resize(w, h);
+        sceneFb_.bind();
+        viz::Canvas& c = *canvas_;
+        c.begin(w, h);
+        drawSceneInto(c, {0, 0, float(w), float(h)}, h, true);
+        c.end();
+        sceneKey_ = k;
+    }
+    framebufferImage(sceneFb_);
+    if (ImGui::IsItemHovered()) {
+        ImGuiIO& io = ImGui::GetIO();
+        if (io.MouseWheel != 0.f) orbit_.zoom(io.MouseWheel);
+        if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) orbit_.orbit(io.MouseDelta.x, io.MouseDelta.y);
+        if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle))
+            orbit_.pan(io.MouseDelta.x, io.MouseDelta.y, float(h));
+        if (record_)
+            if (auto j = projected_.techniqueNear(mouseInItem(), 6.f)) {
+                const TechniqueRecord& t = record_->techniques[size_t(*j)];
+                nextHovered_ = t.st;
+                ImGui::SetTooltip("%s\n%s\nw = %.6g, f/p = (%.4g %.4g %.4g)", techniqueName(t.st).c_str(),
+                                  t.visible ? "visible" : "blocked shadow ray", t.weight, t.unweighted.x, t.unweighted.y,
+                                  t.unweighted.z);
+            }
+    }
+    ImGui::End();
+}
+
+void GuiApp::gridWindow() {
+    if (!beginPanel(st_, applyLayout_, "Techniques", {0.2f, 0.6f}, {0.5f, 0.4f}, nullptr, ImGuiWindowFlags_HorizontalScrollbar)) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows)) focusedPanel_ = Panel::Grid;
+    int kind = int(st_.gridKind);
+    bool kindChanged = ImGui::RadioButton("weighted", &kind, int(Film::TechniqueImage::Weighted));
+    ImGui::SameLine();
+    kindChanged |= ImGui::RadioButton("unweighted", &kind, int(Film::TechniqueImage::Unweighted));
+    ImGui::SameLine();
+    kindChanged |= ImGui::RadioButton("MIS weight (G)", &kind, int(Film::TechniqueImage::Weight));
+    if (kindChanged) st_.gridKind = Film::TechniqueImage(kind);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(120);
+    ImGui::SliderInt("thumbnail", &thumbnailSize_, 24, 160, "%d px");
+    // Whole diagonals t = const (e.g. t = 1: the light-tracing part) and all/none.
+    const int K = st_.settings.maxLength;
+    ImGui::TextUnformatted("toggle:");
+    for (int t = 0; t <= K + 1; ++t) {
+        ImGui::SameLine();
+        std::string label = "t=" + std::to_string(t);
+        if (ImGui::SmallButton(label.c_str())) {
+            std::vector<Technique> list;
+            for (int k = std::max(1, t - 1); k <= K; ++k)
+                if (k + 1 - t >= 0) list.push_back({k + 1 - t, t});
+            toggleTechniques(list);
+        }
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("all")) setTechniques(TechniqueMask::all(K));
+    ImGui::SameLine();
+    if (ImGui::SmallButton("none")) setTechniques(TechniqueMask::parse("none", K));
+    ImGui::TextColored(kDimColour, "click a box: on/off, a cell: open large, k=/s= headers: the whole row/column");
+
+    layoutGrid();
+    std::string k = key("%p %llu %s %d %d %d %d %d %d %llu", (const void*)scene_.get(), (unsigned long long)displayVersion_,
+                        st_.settings.techniques.c_str(),
+                        int(st_.settings.algorithm), K, int(st_.gridKind), hovered_ ? hovered_->s : -1,
+                        hovered_ ? hovered_->t : -1, gridLayout_.width * 100000 + gridLayout_.height,
+                        (unsigned long long)snap_->techniqueSpp);
+    if (k != gridKey_) {
+        gridFb_.resize(gridLayout_.width, gridLayout_.height);
+        gridFb_.bind();
+        canvas_->begin(gridLayout_.width, gridLayout_.height);
+        drawGridInto(*canvas_);
+        canvas_->end();
+        gridKey_ = k;
+    }
+    framebufferImage(gridFb_);
+    if (ImGui::IsItemHovered()) {
+        viz::GridHit hit = viz::gridHit(gridLayout_, mouseInItem());
+        TechniquePlan plan = uiPlan();
+        if (hit.kind == viz::GridHit::Cell || hit.kind == viz::GridHit::Checkbox) {
+            Technique t{hit.s, hit.t};
+            const TechniqueInfo& info = plan.info(t.s, t.t);
+            nextHovered_ = t;
+            std::string tip = techniqueName(t);
+            if (!info.possible) tip += "\nimpossible: " + info.reason;
+            else if (!info.enabled) {
+                TechniqueMask user = TechniqueMask::parse(st_.settings.techniques, K);
+                tip += user.enabled(t.s, t.t) ? std::string("\noff: not a technique of ") + algorithmName(st_.settings.algorithm) +
+                                                    " (choose BPT)"
+                                              : "\noff (click the box to switch it on)";
+            } else {
+                tip += "\non, slot " + std::to_string(info.slot);
+                for (const auto& [pt, c] : snap_->stats.perTechnique)
+                    if (pt == t) tip += "\ndropped: " + counterText(c);
+                tip += "\nthumbnail pixel = mean of " + std::to_string(thumbnailFactor()) + "x" +
+                       std::to_string(thumbnailFactor()) + " pixels";
+            }
+            ImGui::SetTooltip("%s", tip.c_str());
+            if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && info.possible) {
+                if (hit.kind == viz::GridHit::Checkbox) {
+                    TechniqueMask mask = TechniqueMask::parse(st_.settings.techniques, K);
+                    mask.set(t.s, t.t, !mask.enabled(t.s, t.t));
+                    setTechniques(mask);
+                } else if (info.enabled) {
+                    st_.largeTechnique = t;
+                }
+            }
+        } else if (hit.kind == viz::GridHit::Row) {
+            ImGui::SetTooltip("click: all techniques of length k=%d on/off", hit.k);
+            if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+                std::vector<Technique> list;
+                for (int s = 0; s <= hit.k + 1; ++s) list.push_back({s, hit.k + 1 - s});
+                toggleTechniques(list);
+            }
+        } else if (hit.kind == viz::GridHit::Column) {
+            ImGui::SetTooltip("click: all techniques with s=%d on/off", hit.s);
+            if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+                std::vector<Technique> list;
+                for (int k = std::max(1, hit.s - 1); k <= K; ++k) list.push_back({hit.s, k + 1 - hit.s});
+                toggleTechniques(list);
+            }
+        }
+    }
+    ImGui::End();
+}
+
+void GuiApp::largeTechniqueWindow() {
+    if (!st_.largeTechnique) return;
+    bool open = true;
+    Technique t = *st_.largeTechnique;
+    std::string title = "Technique " + techniqueName(t) + "###large";
+    ImVec2 d = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(d.x * 0.58f, d.y * 0.04f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(std::min(560.f, d.x * 0.4f), std::min(600.f, d.y * 0.6f)), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin(title.c_str(), &open)) {
+        ImGui::Text("%s image, %llu spp", viz::techniqueImageName(st_.gridKind), (unsigned long long)snap_->techniqueSpp);
+        if (!snap_->large || !(snap_->large->st == t)) {
+            ImGui::TextColored(kDimColour, "waiting for the renderer...");
+        } else {
+            ImVec2 avail = ImGui::GetContentRegionAvail();
+            int w = std::max(16, int(avail.x)), h = std::max(16, int(avail.y));
+            viz::Rect area{0, 0, float(w), float(h)};
+            std::string k = key("%llu %d %d %d %d", (unsigned long long)displayVersion_, t.s, t.t, w, h);
+            if (k != largeKey_) {
+                largeFb_.resize(w, h);
+                largeFb_.bind();
+                canvas_->begin(w, h);
+                largeView_.draw(*canvas_, area, {}, std::nullopt);
+                canvas_->end();
+                largeKey_ = k;
+            }
+            framebufferImage(largeFb_);
+            int px, py;
+            if (ImGui::IsItemHovered() && largeView_.toPixel(area, {}, mouseInItem(), px, py) && px < snap_->large->image.width &&
+                py < snap_->large->image.height) {
+                Rgb v = snap_->large->image.at(px, py);
+                ImGui::SetTooltip("pixel %d,%d: (%.5g %.5g %.5g)", px, py, v.x, v.y, v.z);
+            }
+        }
+    }
+    ImGui::End();
+    if (!open) st_.largeTechnique.reset();
+}
+
+void GuiApp::inspectorWindow() {
+    if (!beginPanel(st_, applyLayout_, "Path inspector", {0.7f, 0.6f}, {0.3f, 0.4f})) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows)) focusedPanel_ = Panel::Inspector;
+    int pixel[2] = {st_.pixel ? st_.pixel->x : -1, st_.pixel ? st_.pixel->y : -1};
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::InputInt2("pixel", pixel, ImGuiInputTextFlags_EnterReturnsTrue)) selectPixel({pixel[0], pixel[1]});
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110);
+    uint64_t sample = st_.sample;
+    if (ImGui::InputScalar("sample", ImGuiDataType_U64, &sample, nullptr, nullptr, nullptr, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        st_.sample = sample;
+        st_.step = -1;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("next (N)")) {
+        ++st_.sample;
+        st_.step = -1;
+    }
+    // "A sample with a non-zero contribution of technique (s,t)".
+    TechniquePlan plan = uiPlan();
+    std::string current = "(" + std::to_string(findTechnique_.s) + "," + std::to_string(findTechnique_.t) + ")";
+    ImGui::SetNextItemWidth(80);
+    if (ImGui::BeginCombo("##find", current.c_str())) {
+        for (const TechniqueInfo& i : plan.all())
+            if (i.possible && i.enabled) {
+                std::string n = "(" + std::to_string(i.st.s) + "," + std::to_string(i.st.t) + ")";
+                if (ImGui::Selectable(n.c_str(), i.st == findTechnique_)) findTechnique_ = i.st;
+            }
+        ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("find a sample where it contributes")) findSample(findTechnique_);
+    if (!record_) {
+        ImGui::TextColored(kDimColour, "click a pixel in the render view");
+        ImGui::End();
+        return;
+    }
+    // Step buttons: reveal the sample in the order it was sampled.
+    const int n = int(steps_.size());
+    int cur = st_.step < 0 ? n - 1 : st_.step;
+    if (ImGui::Button("|<")) cur = 0;
+    ImGui::SameLine();
+    if (ImGui::Button("<")) cur = std::max(0, cur - 1);
+    ImGui::SameLine();
+    if (ImGui::Button(">")) cur = std::min(n - 1, cur + 1);
+    ImGui::SameLine();
+    if (ImGui::Button(">|")) cur = n - 1;
+    st_.step = cur >= n - 1 ? -1 : cur;
+    ImGui::SameLine();
+    ImGui::Text("step %d / %d", cur + 1, n);
+    if (cur >= 0 && cur < n) {
+        ImGui::TextWrapped("%s", steps_[size_t(cur)].title.c_str());
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.9f, 0.55f, 1.f));
+        ImGui::TextWrapped("%s", steps_[size_t(cur)].detail.c_str());
+        ImGui::PopStyleColor();
+    }
+    viz::PathReveal rv = viz::revealSteps(*record_, steps_, st_.step);
+    auto table = [&](const char* id, const viz::TextTable& t, bool techniques) {
+        ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit |
+                                ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY;
+        float height = std::min(ImGui::GetTextLineHeightWithSpacing() * float(t.rows.size() + 2), 260.f);
+        if (!ImGui::BeginTable(id, int(t.header.size()), flags, ImVec2(0, height))) return;
+        ImGui::TableSetupScrollFreeze(1, 1);
+        for (auto& h : t.header) ImGui::TableSetupColumn(h.c_str());
+        ImGui::TableHeadersRow();
+        for (size_t r = 0; r < t.rows.size(); ++r) {
+            bool shown = techniques ? rv.technique[r]
+                                    : (r < record_->light.size() ? rv.light[r] : rv.eye[r - record_->light.size()]);
+            ImGui::TableNextRow();
+            if (techniques && hovered_ && record_->techniques[r].st == *hovered_)
+                ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(110, 95, 30, 255));
+            for (size_t c = 0; c < t.rows[r].size(); ++c) {
+                ImGui::TableNextColumn();
+                if (shown) ImGui::TextUnformatted(t.rows[r][c].c_str());
+                else ImGui::TextColored(kDimColour, "%s", t.rows[r][c].c_str());
+                if (techniques && c == 0 && ImGui::IsItemHovered()) {
+                    nextHovered_ = record_->techniques[r].st;
+                    ImGui::SetTooltip("competing densities p_j:\n%s", viz::densityList(record_->techniques[r]).c_str());
+                }
+            }
+        }
+        ImGui::EndTable();
+    };
+    ImGui::TextUnformatted("vertices (pdfs in area measure)");
+    table("vertices", viz::vertexTable(*record_), false);
+    ImGui::TextUnformatted("techniques (hover (s,t) for the competing densities)");
+    table("techniques", viz::techniqueTable(*record_), true);
+    ImGui::Text("pixel sum (t >= 2): (%.5g %.5g %.5g)", record_->pixelSum.x, record_->pixelSum.y, record_->pixelSum.z);
+    ImGui::End();
+}
+
+void GuiApp::helpWindow() {
+    if (!showHelp_) return;
+    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f),
+                            ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("Help: keyboard shortcuts", &showHelp_, ImGuiWindowFlags_AlwaysAutoResize)) {
+        if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+            for (const Shortcut& s : shortcutList()) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(s.keys);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(s.action);
+            }
+            ImGui::EndTable();
+        }
+        ImGui::TextColored(kDimColour, "Render view: wheel zoom, right-drag pan, click a pixel to inspect it.");
+        ImGui::TextColored(kDimColour, "Scene view: drag orbit, right-drag pan, wheel zoom.");
+    }
+    ImGui::End();
+}
+
+}  // namespace pl::app

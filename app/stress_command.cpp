@@ -1,0 +1,325 @@
+// `pathlab stress [--long]`: every scene of assets/scenes/stress/ with what
+// it must show. For each case and algorithm (renderer/sample_audit.h):
+//   - NaN, Inf and negative sample counts: must be 0;
+//   - the largest single weighted sample contribution (reported);
+//   - max |sum_j w_j - 1| over the techniques of each replayed path, and max
+//     |w used (recursive) - w explicit|: must be <= 1e-6;
+//   - the spread of the technique densities in decades (reported: beyond 38
+//     a float could not hold the pdf ratios);
+//   - the error: against the closed form (renderer/analytic_reference.h),
+//     or the agreement of the independent algorithms with each other.
+// Error test, per block of 4x4 pixels (RGB averaged): z = (a - b) / sqrt(se_a^2 +
+// se_b^2 + (f b)^2) with the standard errors of the block means over
+// iterations (sample_audit.h; the closed form has se 0) and a relative
+// floor f for float rounding (1e-4; 1e-3 where the case says why); it
+// passes when the mean z^2 over blocks is <= 2 (1 for a correct estimator
+// with exact standard errors) and the aggregate sum(a - b) / sqrt(sum of
+// the variances) is within +-5. Light tracing is left out of the comparison
+// where its samples cannot reach the view in any reasonable time (said so).
+// Exit status 1 when a case fails. The short mode (CI, ctest "stress") runs
+// in about a minute on 2 cores; --long renders 8x the samples and runs BPT
+// on the 1000-segment furnace too.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include "convergence_commands.h"
+#include "renderer/analytic_reference.h"
+#include "renderer/convergence.h"
+#include "renderer/sample_audit.h"
+#include "scenes/scene_library.h"
+
+namespace pl::app {
+
+namespace {
+
+constexpr double kWeightTolerance = 1e-6;
+constexpr double kMeanZ2Limit = 2.0, kAggregateZLimit = 5.0;
+// Blocks of up to 4 x 4 pixels, at least 64 of them.
+int blockSize(int w, int h) { return std::clamp(int(std::sqrt(double(w) * h / 64.0)), 1, 4); }
+
+struct StressConfig {
+    std::string label;
+    RenderSettings settings;
+    int recordStride = 7;  // replay every 7th sample's path record (0: none; K = 1000 BPT would need GBs)
+    bool longOnly = false;
+    bool compared = true;  // part of the error check (else only the sample audit, for the reason `why`)
+    std::string why;
+    int sppScale = 1;      // light tracing: cheap samples, most of them miss the view
+};
+
+struct StressCase {
+    std::string name;
+    bool closedForm = true;  // else: the algorithms must agree
+    int spp = 16;            // short mode; --long: 8x
+    std::vector<StressConfig> configs;
+    double relFloor = 1e-4;  // relative error allowed on top of the noise (float rounding)
+};
+
+StressConfig config(const std::string& label, Algorithm a, MisHeuristic h, int maxLength) {
+    StressConfig c;
+    c.label = label;
+    c.settings.algorithm = a;
+    c.settings.heuristic = h;
+    c.settings.maxLength = maxLength;
+    c.settings.seed = 1234;
+    return c;
+}
+std::vector<StressConfig> ptLtBpt(int maxLength) {
+    std::vector<StressConfig> c = {config("pt", Algorithm::PT, MisHeuristic::Power, maxLength),
+                                   config("lt", Algorithm::LT, MisHeuristic::Power, maxLength),
+                                   config("bpt:power", Algorithm::BPT, MisHeuristic::Power, maxLength)};
+    c[1].sppScale = 8;
+    return c;
+}
+
+std::vector<StressCase> stressCases() {
+    std::vector<StressCase> cs;
+    auto add = [&](std::string name, bool closed, int spp, std::vector<StressConfig> cfgs) {
+        StressCase c;
+        c.name = std::move(name);
+        c.closedForm = closed;
+        c.spp = spp;
+        c.configs = std::move(cfgs);
+        cs.push_back(std::move(c));
+        return &cs.back();
+    };
+    // Light tracing cannot reach some views in any reasonable time: audited, not compared.
+    auto ltAuditOnly = [](std::vector<StressConfig> c, const char* why) {
+        for (StressConfig& x : c)
+            if (x.settings.algorithm == Algorithm::LT) {
+                x.compared = false;
+                x.why = why;
+            }
+        return c;
+    };
+    add("tiny-bright-light", true, 128, ptLtBpt(4));
+    add("huge-dim-light", true, 128, ptLtBpt(4));
+    add("light-near-wall", true, 128,
+        ltAuditOnly(ptLtBpt(4), "the camera sees a patch of the light 1e-3 wide, about 1e-7 of its area"));
+    add("grazing-light", true, 64,
+        ltAuditOnly(ptLtBpt(4), "the view receives the light emitted within 2e-4 rad of the horizon, 1e-4 of it"));
+    add("grazing-camera", true, 64,
+        ltAuditOnly(ptLtBpt(4), "the view is a strip of the plane 1e-2 wide"))
+        ->relFloor = 1e-3;  // float camera rays resolve a 1e-4 rad grazing angle to about 1e-3 of it
+    add("phong-near-mirror", false, 128,
+        ltAuditOnly(ptLtBpt(4), "a pinhole is reached through a lobe 3e-3 rad wide only by chance"));
+    add("phong-near-diffuse", false, 128, ptLtBpt(4));
+    add("corner", false, 128, ptLtBpt(6));
+    {
+        std::vector<StressConfig> f = {config("pt", Algorithm::PT, MisHeuristic::Power, 1000),
+                                       config("lt", Algorithm::LT, MisHeuristic::Power, 1000),
+                                       config("bpt:power K=100", Algorithm::BPT, MisHeuristic::Power, 100),
+                                       config("bpt:power", Algorithm::BPT, MisHeuristic::Power, 1000)};
+        f[0].recordStride = 509;  // a PT record of a 1000-segment path holds 2000 techniques of 1000 densities
+        f[1].recordStride = 13;
+        f[2].recordStride = 31;
+        f[3].recordStride = 0;
+        f[3].longOnly = true;
+        add("furnace-albedo-0.999", true, 16, f);
+    }
+    for (const char* s : {"scale-1e-4-plane", "scale-1e4-plane"}) add(s, true, 256, ptLtBpt(4));
+    for (const char* s : {"scale-1e-4-furnace", "scale-1e4-furnace"}) add(s, true, 32, ptLtBpt(5));
+    add("translated-1e6-plane", true, 256, ptLtBpt(4))->relFloor = 1e-3;  // vertices in steps of 1/16: 6e-5 of the scene
+    add("translated-1e6-furnace", true, 32, ptLtBpt(5))->relFloor = 1e-3;
+    {
+        std::vector<StressConfig> w = {config("pt", Algorithm::PT, MisHeuristic::Power, 60),
+                                       config("bpt:power", Algorithm::BPT, MisHeuristic::Power, 60),
+                                       config("lt", Algorithm::LT, MisHeuristic::Power, 60)};
+        w[2].compared = false;
+        w[2].why = "light subpaths from the sky almost never enter the wedge";
+        w[1].recordStride = 11;
+        add("specular-wedge", false, 64, w);
+    }
+    return cs;
+}
+
+struct Comparison {
+    double meanZ2 = 0, aggregateZ = 0, maxZ = 0;
+    int worstBlock = 0;
+    bool pass() const { return meanZ2 <= kMeanZ2Limit && std::abs(aggregateZ) <= kAggregateZLimit; }
+};
+// z-scores of the blocks of a against those of b (a closed form when seB is null: se 0).
+// `largest`: the largest single contribution of either render. A block mean cannot be
+// resolved better than one such sample: a rare event (a hit on the rim of a light) that
+// never happened in a block leaves its standard error too small otherwise.
+Comparison compare(const BlockStatistics& a, const std::vector<double>& b, const BlockStatistics* seB, double relFloor,
+                   double largest) {
+    Comparison c;
+    double diffSum = 0, varSum = 0;
+    for (int i = 0; i < a.count(); ++i) {
+        const double va = a.mean(i), vb = b[size_t(i)], sa = a.standardError(i), sb = seB ? seB->standardError(i) : 0.0;
+        const double one = largest / (double(a.iterations) * a.pixels(i));
+        const double var = sa * sa + sb * sb + (relFloor * vb) * (relFloor * vb) + one * one + 1e-30;
+        const double z = (va - vb) / std::sqrt(var);
+        c.meanZ2 += z * z;
+        if (std::abs(z) > c.maxZ) {
+            c.maxZ = std::abs(z);
+            c.worstBlock = i;
+        }
+        diffSum += va - vb;
+        varSum += var;
+    }
+    c.meanZ2 /= double(std::max(a.count(), 1));
+    c.aggregateZ = diffSum / std::sqrt(varSum);
+    return c;
+}
+std::vector<double> means(const BlockStatistics& s) {
+    std::vector<double> out(size_t(s.count()));
+    for (int i = 0; i < s.count(); ++i) out[size_t(i)] = s.mean(i);
+    return out;
+}
+
+void printWorst(const BlockStatistics& b, const Comparison& c) {
+    const int x = (c.worstBlock % b.columns) * b.size, y = (c.worstBlock / b.columns) * b.size;
+    std::printf("      worst block: pixels x %d..%d, y %d..%d, z = %.1f\n", x, std::min(x + b.size, b.width) - 1, y,
+                std::min(y + b.size, b.height) - 1, c.maxZ);
+}
+
+struct ConfigResult {
+    StressConfig config;
+    int spp = 0;
+    SampleAudit audit;
+    Image image;
+    BlockStatistics blocks;
+    double seconds = 0;
+};
+
+std::string stressDir() {
+    const std::string assets = scenes::assetsDir();
+    if (assets.empty()) throw std::runtime_error("cannot find the assets directory (set PATHLAB_ASSETS)");
+    return assets + "/scenes/stress";
+}
+
+}  // namespace
+
+int stressCommand(const StressOptions& o) {
+    std::vector<StressCase> cases = stressCases();
+    if (o.list) {
+        for (const StressCase& c : cases) {
+            Scene sc = scenes::loadScene(stressDir() + "/" + c.name + ".gltf", 8, 8);
+            std::printf("%-24s %s\n", c.name.c_str(), sc.description.c_str());
+        }
+        return 0;
+    }
+    if (!o.only.empty()) {
+        std::vector<StressCase> chosen;
+        std::stringstream ss(o.only);
+        std::string name;
+        while (std::getline(ss, name, ',')) {
+            auto it = std::find_if(cases.begin(), cases.end(), [&](const StressCase& c) { return c.name == name; });
+            if (it == cases.end()) throw std::invalid_argument("--only: unknown stress case '" + name + "' (see pathlab stress --list)");
+            chosen.push_back(*it);
+        }
+        cases = chosen;
+    }
+    const std::string dir = stressDir();
+    if (!o.imagesDir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(o.imagesDir, ec);
+        if (ec) throw std::runtime_error(o.imagesDir + ": cannot create the directory");
+    }
+    int failed = 0;
+    std::printf("pathlab stress (%s mode): %zu cases; limits: NaN/Inf/negative = 0, |sum w - 1| and |w_rec - w_exp| <= %g, "
+                "mean z^2 <= %g, |aggregate z| <= %g\n",
+                o.longMode ? "long" : "short", cases.size(), kWeightTolerance, kMeanZ2Limit, kAggregateZLimit);
+    for (const StressCase& c : cases) {
+        const std::string file = dir + "/" + c.name + ".gltf";
+        Scene scene = scenes::loadScene(file);
+        std::printf("\n== %s: %s\n", c.name.c_str(), scene.description.c_str());
+        std::optional<AnalyticReference> analytic;
+        if (c.closedForm) {
+            analytic = AnalyticReference::detect(scene);
+            if (!analytic) throw std::runtime_error(file + ": expected a closed form, but the scene has none");
+            std::printf("   closed form: %s\n", analytic->description().c_str());
+        }
+        std::printf("   %-16s %5s %4s %4s %4s %11s %-7s %9s %9s %7s %10s %7s %7s  %s\n", "config", "spp", "nan", "inf", "neg",
+                    "largest", "(s,t)", "|sum-1|", "|rec-exp|", "decades", "relMSE", "z^2", "z_sum", "result");
+        bool caseOk = true;
+        std::vector<ConfigResult> results;
+        for (const StressConfig& cfg : c.configs) {
+            if (cfg.longOnly && !o.longMode) continue;
+            ConfigResult r;
+            r.config = cfg;
+            r.spp = (o.longMode ? 8 * c.spp : c.spp) * cfg.sppScale;
+            BidirectionalIntegrator integ(scene, cfg.settings);
+            Film film(scene.camera.width(), scene.camera.height(), &integ.plan(), false);
+            auto t0 = std::chrono::steady_clock::now();
+            r.blocks = BlockStatistics(film.width(), film.height(), blockSize(film.width(), film.height()));
+            r.audit = auditedRender(integ, film, 0, r.spp, cfg.recordStride, o.threads, &r.blocks);
+            r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            r.image = film.image();
+            const SampleAudit& a = r.audit;
+            bool ok = a.finite() && a.weightSumDeviation <= kWeightTolerance && a.recursiveDeviation <= kWeightTolerance;
+            std::string err = "-", z2 = "-", zs = "-";
+            std::optional<Comparison> worst;
+            if (analytic) {
+                const Image ref = analytic->image(cfg.settings.maxLength);
+                char buf[32];
+                std::snprintf(buf, sizeof buf, "%.3e", errorMetrics(r.image, ref).relMse);
+                err = buf;
+                if (cfg.compared) {
+                    Comparison cmp = compare(r.blocks, r.blocks.blockMeans(ref), nullptr, c.relFloor, a.largest);
+                    std::snprintf(buf, sizeof buf, "%.2f", cmp.meanZ2);
+                    z2 = buf;
+                    std::snprintf(buf, sizeof buf, "%+.2f", cmp.aggregateZ);
+                    zs = buf;
+                    ok = ok && cmp.pass();
+                    if (!cmp.pass()) worst = cmp;
+                }
+            }
+            char st[24];
+            std::snprintf(st, sizeof st, "(%d,%d)", a.largestAt.s, a.largestAt.t);
+            char dev[2][16];
+            if (a.auditedPaths) {
+                std::snprintf(dev[0], 16, "%.1e", a.weightSumDeviation);
+                std::snprintf(dev[1], 16, "%.1e", a.recursiveDeviation);
+            } else {
+                std::snprintf(dev[0], 16, "not run");
+                std::snprintf(dev[1], 16, "not run");
+            }
+            std::printf("   %-16s %5d %4llu %4llu %4llu %11.4g %-7s %9s %9s %7.1f %10s %7s %7s  %s (%.1f s)\n",
+                        cfg.label.c_str(), r.spp, (unsigned long long)a.nan, (unsigned long long)a.inf,
+                        (unsigned long long)a.negative, a.largest, st, dev[0], dev[1], a.densityDecades, err.c_str(),
+                        z2.c_str(), zs.c_str(), ok ? "ok" : "FAIL", r.seconds);
+            if (!cfg.compared) std::printf("      (%s: audited only, not compared: %s)\n", cfg.label.c_str(), cfg.why.c_str());
+            if (worst) printWorst(r.blocks, *worst);
+            std::fflush(stdout);
+            if (!o.imagesDir.empty()) {
+                std::string label = cfg.label;
+                std::replace(label.begin(), label.end(), ' ', '_');
+                std::replace(label.begin(), label.end(), ':', '_');
+                writeImage(o.imagesDir + "/" + c.name + "_" + label + ".pfm", r.image);
+                if (analytic && &cfg == &c.configs.front())
+                    writeImage(o.imagesDir + "/" + c.name + "_closed_form.pfm", analytic->image(cfg.settings.maxLength));
+            }
+            caseOk = caseOk && ok;
+            results.push_back(std::move(r));
+        }
+        if (!c.closedForm) {
+            // Agreement of the independent algorithms, pair by pair.
+            for (size_t i = 0; i < results.size(); ++i)
+                for (size_t j = i + 1; j < results.size(); ++j) {
+                    if (!results[i].config.compared || !results[j].config.compared) continue;
+                    Comparison cmp = compare(results[i].blocks, means(results[j].blocks), &results[j].blocks, c.relFloor,
+                                             std::max(results[i].audit.largest, results[j].audit.largest));
+                    const ErrorMetrics e = errorMetrics(results[i].image, results[j].image);
+                    std::printf("   agreement %s ~ %s: relMSE %.3e, mean z^2 %.2f, aggregate z %+.2f, max |z| %.1f  %s\n",
+                                results[i].config.label.c_str(), results[j].config.label.c_str(), e.relMse, cmp.meanZ2,
+                                cmp.aggregateZ, cmp.maxZ, cmp.pass() ? "ok" : "FAIL");
+                    if (!cmp.pass()) printWorst(results[i].blocks, cmp);
+                    caseOk = caseOk && cmp.pass();
+                }
+        }
+        std::printf("   %s: %s\n", c.name.c_str(), caseOk ? "ok" : "FAILED");
+        if (!caseOk) ++failed;
+    }
+    std::printf("\npathlab stress: %zu cases, %d failed\n", cases.size(), failed);
+    return failed ? 1 : 0;
+}
+
+}  // namespace pl::app

@@ -1,0 +1,345 @@
+#include "render_session.h"
+#include <chrono>
+#include <stdexcept>
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
+namespace pl {
+
+bool TechniqueImageRequest::operator==(const TechniqueImageRequest& o) const {
+    return kind == o.kind && thumbnails == o.thumbnails && factor == o.factor && large == o.large;
+}
+
+const char* sessionStateName(SessionState s) {
+    switch (s) {
+    case SessionState::NoScene: return "no scene";
+    case SessionState::Rendering: return "rendering";
+    case SessionState::Paused: return "paused";
+    case SessionState::Done: return "done";
+    case SessionState::Failed: return "failed";
+    }
+    return "?";
+}
+
+RenderSession::RenderSession(int threads, bool background) : threads_(threads), background_(background) {
+    snapshot_ = std::make_shared<SessionSnapshot>();
+    thread_ = std::thread([this] { run(); });
+}
+
+RenderSession::~RenderSession() {
+    {
+        std::lock_guard lk(mutex_);
+        quit_ = true;
+        cancelLocked();
+    }
+    wake_.notify_all();
+    thread_.join();
+}
+
+// The iteration in progress is abandoned (ProgressiveRenderer::cancel); the
+// render thread then applies the command. ProgressiveRenderer clears its
+// cancel flag when an iteration starts, so a cancel that races with the start
+// is repeated by snapshot() (called by the UI every frame) until applied.
+void RenderSession::cancelLocked() {
+    if (renderer_) renderer_->cancel();
+}
+
+void RenderSession::setScene(std::shared_ptr<const Scene> scene, const RenderSettings& settings) {
+    if (!scene) throw std::invalid_argument("no scene");
+    (void)techniqueMask(settings);  // throws std::invalid_argument on a bad technique list
+    {
+        std::lock_guard lk(mutex_);
+        pendingScene_ = std::move(scene);
+        pendingSettings_ = settings;
+        restart_ = true;
+        cancelLocked();
+        ++commands_;
+    }
+    wake_.notify_all();
+}
+
+void RenderSession::setSettings(const RenderSettings& settings) {
+    (void)techniqueMask(settings);
+    {
+        std::lock_guard lk(mutex_);
+        if (!pendingScene_) pendingScene_ = scene_;
+        if (!pendingScene_) throw std::invalid_argument("no scene");
+        pendingSettings_ = settings;
+        restart_ = true;
+        cancelLocked();
+        ++commands_;
+    }
+    wake_.notify_all();
+}
+
+void RenderSession::setPaused(bool paused) {
+    {
+        std::lock_guard lk(mutex_);
+        paused_ = paused;  // the iteration in progress completes (a cancel would lose its samples)
+        ++commands_;
+    }
+    wake_.notify_all();
+}
+
+void RenderSession::reset() {
+    {
+        std::lock_guard lk(mutex_);
+        resetRequested_ = true;
+        ++commands_;
+        cancelLocked();
+    }
+    wake_.notify_all();
+}
+
+void RenderSession::setTarget(int spp, double seconds) {
+    {
+        std::lock_guard lk(mutex_);
+        targetSpp_ = std::max(0, spp);
+        targetSeconds_ = std::max(0.0, seconds);
+        ++commands_;
+    }
+    wake_.notify_all();
+}
+
+void RenderSession::requestTechniqueImages(const TechniqueImageRequest& request) {
+    {
+        std::lock_guard lk(mutex_);
+        if (request == request_) return;
+        request_ = request;
+        request_.factor = std::max(1, request_.factor);
+        requestChanged_ = true;
+        ++commands_;
+    }
+    wake_.notify_all();
+}
+
+std::shared_ptr<const SessionSnapshot> RenderSession::snapshot() const {
+    std::lock_guard lk(mutex_);
+    if ((restart_ || resetRequested_ || quit_) && renderer_) renderer_->cancel();
+    return snapshot_;
+}
+
+// The pending scene and settings are the last ones commanded: what the render
+// thread renders now or is about to (while it rebuilds, scene_ still lags).
+std::shared_ptr<const Scene> RenderSession::scene() const {
+    std::lock_guard lk(mutex_);
+    return pendingScene_;
+}
+
+RenderSettings RenderSession::settings() const {
+    std::lock_guard lk(mutex_);
+    return pendingSettings_;
+}
+
+bool RenderSession::idleLocked() const {
+    if (!renderer_) return true;
+    if (paused_) return true;
+    const Film& f = renderer_->film();
+    if (targetSpp_ > 0 && f.iterations() >= uint64_t(targetSpp_)) return true;
+    if (targetSeconds_ > 0 && renderer_->seconds() >= targetSeconds_) return true;
+    return false;
+}
+
+bool RenderSession::waitUntilIdle(double timeoutSeconds) const {
+    std::unique_lock lk(mutex_);
+    auto done = [&] {
+        if (restart_ || resetRequested_ || requestChanged_ || snapshot_->commands != commands_) return false;
+        SessionState s = snapshot_->stats.state;
+        if (s == SessionState::Rendering) return false;
+        if (renderer_ && snapshot_->techniqueSpp != snapshot_->stats.spp) return false;
+        return snapshot_->stats.generation == generation_;
+    };
+    return changed_.wait_for(lk, std::chrono::duration<double>(timeoutSeconds), done);
+}
+
+bool RenderSession::inspect(int x, int y, uint64_t sample, PathRecord& record) const {
+    std::shared_ptr<const Scene> scene;
+    RenderSettings settings;
+    {
+        std::lock_guard lk(mutex_);
+        scene = pendingScene_;
+        settings = pendingSettings_;
+    }
+    if (!scene || x < 0 || y < 0 || x >= scene->camera.width() || y >= scene->camera.height()) return false;
+    BidirectionalIntegrator integrator(*scene, settings);
+    struct Discard : ContributionSink {
+        void add(const Contribution&) override {}
+    } sink;
+    BidirectionalIntegrator::Scratch scratch;
+    integrator.sample(x, y, sample, sink, scratch, &record);
+    return true;
+}
+
+Image RenderSession::downsample(const Image& img, int factor) {
+    if (factor <= 1) return img;
+    const int w = (img.width + factor - 1) / factor, h = (img.height + factor - 1) / factor;
+    Image out(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            Rgb sum(0.f);
+            int n = 0;
+            for (int j = y * factor; j < std::min(img.height, (y + 1) * factor); ++j)
+                for (int i = x * factor; i < std::min(img.width, (x + 1) * factor); ++i, ++n) sum += img.at(i, j);
+            out.set(x, y, sum / float(n));
+        }
+    return out;
+}
+
+// Called on the render thread with the mutex NOT held: only the render thread
+// touches the film, so the copies need no lock; the swap of the pointer does.
+void RenderSession::publish(bool withTechniques) {
+    auto snap = std::make_shared<SessionSnapshot>();
+    TechniqueImageRequest request;
+    std::shared_ptr<const SessionSnapshot> previous;
+    {
+        std::lock_guard lk(mutex_);
+        request = request_;
+        requestChanged_ = false;
+        snap->commands = commands_;
+        previous = snapshot_;
+        snap->stats.generation = generation_;
+        snap->stats.error = error_;
+        snap->stats.targetSpp = targetSpp_;
+        snap->stats.targetSeconds = targetSeconds_;
+        snap->stats.state = !error_.empty() ? SessionState::Failed
+                            : !renderer_   ? SessionState::NoScene
+                            : paused_      ? SessionState::Paused
+                            : idleLocked() ? SessionState::Done
+                                           : SessionState::Rendering;
+    }
+    snap->scene = scene_;
+    snap->settings = settings_;
+    snap->plan = plan_;
+    if (renderer_) {
+        const Film& film = renderer_->film();
+        SessionStats& st = snap->stats;
+        st.spp = film.iterations();
+        st.seconds = renderer_->seconds();
+        st.rays = renderer_->rays();
+        st.width = film.width();
+        st.height = film.height();
+        if (st.seconds > 0) {
+            st.samplesPerSecond = double(st.spp) * st.width * st.height / st.seconds;
+            st.raysPerSecond = double(st.rays) / st.seconds;
+        }
+        st.total = film.counters(-1);
+        for (int slot = 0; slot < plan_->slotCount(); ++slot)
+            st.perTechnique.push_back({plan_->slotTechnique(slot), film.counters(slot)});
+        st.techniqueBytes = film.techniqueBytes();
+        snap->image = film.image();
+        bool sameGeneration = previous->stats.generation == st.generation;
+        if (withTechniques || !sameGeneration) {
+            snap->request = request;
+            snap->techniqueSpp = st.spp;
+            auto take = [&](const Technique& t, int factor) -> std::optional<TechniqueSnapshot> {
+                if (!plan_->active(t.s, t.t)) return std::nullopt;
+                TechniqueSnapshot ts;
+                ts.st = t;
+                ts.slot = plan_->slot(t.s, t.t);
+                ts.kind = request.kind;
+                ts.factor = factor;
+                ts.image = downsample(film.techniqueImage(ts.slot, request.kind), factor);
+                return ts;
+            };
+            for (const Technique& t : request.thumbnails)
+                if (auto ts = take(t, request.factor)) snap->thumbnails.push_back(std::move(*ts));
+            if (request.large) snap->large = take(*request.large, 1);
+        } else {  // keep the previous technique images (taken at techniqueSpp)
+            snap->request = previous->request;
+            snap->techniqueSpp = previous->techniqueSpp;
+            snap->thumbnails = previous->thumbnails;
+            snap->large = previous->large;
+        }
+    }
+    {
+        std::lock_guard lk(mutex_);
+        snapshot_ = std::move(snap);
+    }
+    changed_.notify_all();
+}
+
+void RenderSession::run() {
+#if defined(__linux__)
+    // Linux nice values are per thread and inherited by the threads this one
+    // starts: oneTBB's workers, created at the first parallel_for below.
+    if (background_) setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 5);
+#endif
+    using Clock = std::chrono::steady_clock;
+    auto lastTechniques = Clock::now();
+    std::unique_lock lk(mutex_);
+    while (!quit_) {
+        if (restart_) {
+            restart_ = false;
+            resetRequested_ = false;
+            auto scene = pendingScene_;
+            RenderSettings settings = pendingSettings_;
+            auto old = std::move(renderer_);
+            lk.unlock();
+            old.reset();  // free the old technique buffers before allocating new ones
+            std::unique_ptr<ProgressiveRenderer> r;
+            std::string error;
+            try {
+                r = std::make_unique<ProgressiveRenderer>(*scene, settings, true, threads_);
+            } catch (const std::exception& e) {
+                error = e.what();
+            }
+            lk.lock();
+            scene_ = scene;
+            settings_ = settings;
+            renderer_ = std::move(r);
+            plan_ = renderer_ ? std::make_shared<TechniquePlan>(renderer_->integrator().plan()) : nullptr;
+            error_ = error;
+            ++generation_;
+            lk.unlock();
+            publish(true);
+            lastTechniques = Clock::now();
+            lk.lock();
+            continue;
+        }
+        if (resetRequested_) {
+            resetRequested_ = false;
+            if (renderer_) renderer_->reset();
+            ++generation_;
+            lk.unlock();
+            publish(true);
+            lk.lock();
+            continue;
+        }
+        if (idleLocked()) {
+            // Idle: answer new technique requests, and make sure the last
+            // snapshot has technique images of the final state.
+            bool stale = requestChanged_ || (renderer_ && snapshot_->techniqueSpp != renderer_->film().iterations()) ||
+                         snapshot_->stats.state == SessionState::Rendering || snapshot_->commands != commands_;
+            if (stale) {
+                lk.unlock();
+                publish(true);
+                lk.lock();
+                continue;
+            }
+            wake_.wait(lk);
+            continue;
+        }
+        ProgressiveRenderer* r = renderer_.get();
+        lk.unlock();
+        const uint64_t before = r->film().iterations();
+        r->renderIteration();
+        const bool completed = r->film().iterations() > before;
+        lk.lock();
+        if (!completed) {  // cancelled: the partial iteration is in the film's current buffer
+            if (!restart_) resetRequested_ = true;
+            continue;
+        }
+        if (restart_ || resetRequested_) continue;
+        lk.unlock();
+        // Technique images cost a pass over every requested buffer: at most twice a second.
+        bool techniques = Clock::now() - lastTechniques > std::chrono::milliseconds(500);
+        publish(techniques);
+        if (techniques) lastTechniques = Clock::now();
+        lk.lock();
+    }
+}
+
+}  // namespace pl

@@ -1,0 +1,136 @@
+// The one interface between the progressive render loop and a user interface:
+// a background thread runs ProgressiveRenderer iterations; the UI sends
+// commands (new scene or settings - accumulation restarts -, pause, resume,
+// reset, a target spp or time) and reads immutable snapshots (the current
+// image, technique images of the techniques it asks for, statistics). Every
+// number in a snapshot is the renderer's own (Film, ProgressiveRenderer).
+// All member functions are thread-safe.
+#pragma once
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+#include "film.h"
+#include "progressive_renderer.h"
+
+namespace pl {
+
+// Which technique images the UI wants in its snapshots.
+struct TechniqueImageRequest {
+    Film::TechniqueImage kind = Film::TechniqueImage::Weighted;
+    std::vector<Technique> thumbnails;  // these (s,t), reduced by `factor`
+    int factor = 1;                     // a thumbnail pixel is the mean of factor x factor film pixels
+    std::optional<Technique> large;     // one technique at full resolution
+    bool operator==(const TechniqueImageRequest& o) const;
+};
+
+struct TechniqueSnapshot {
+    Technique st;
+    int slot = -1;
+    Film::TechniqueImage kind = Film::TechniqueImage::Weighted;
+    int factor = 1;
+    Image image;
+};
+
+enum class SessionState { NoScene, Rendering, Paused, Done, Failed };
+const char* sessionStateName(SessionState s);
+
+struct SessionStats {
+    SessionState state = SessionState::NoScene;
+    std::string error;        // SessionState::Failed: why
+    uint64_t generation = 0;  // +1 at every restart (scene, settings, reset)
+    uint64_t spp = 0;         // completed iterations = samples per pixel
+    double seconds = 0;       // time spent in completed iterations
+    uint64_t rays = 0;
+    double samplesPerSecond = 0, raysPerSecond = 0;
+    int width = 0, height = 0;
+    SampleCounters total;                                            // NaN/Inf/negative samples dropped
+    std::vector<std::pair<Technique, SampleCounters>> perTechnique;  // by slot
+    size_t techniqueBytes = 0;                                       // memory of the technique buffers
+    int targetSpp = 0;
+    double targetSeconds = 0;
+};
+
+struct SessionSnapshot {
+    SessionStats stats;
+    std::shared_ptr<const Scene> scene;
+    RenderSettings settings;
+    std::shared_ptr<const TechniquePlan> plan;  // the plan the slots refer to
+    Image image;                                // mean over spp iterations
+    TechniqueImageRequest request;              // what the technique images below answer
+    uint64_t techniqueSpp = 0;                  // spp when the technique images were taken
+    std::vector<TechniqueSnapshot> thumbnails;  // of the requested techniques that are active
+    std::optional<TechniqueSnapshot> large;
+    uint64_t commands = 0;  // how many commands this snapshot reflects
+};
+
+class RenderSession {
+public:
+    // `background`: run the render threads at a lower OS priority (nice +5)
+    // so that a UI thread on the same cores stays responsive.
+    explicit RenderSession(int threads = 0, bool background = false);
+    ~RenderSession();
+    RenderSession(const RenderSession&) = delete;
+    RenderSession& operator=(const RenderSession&) = delete;
+
+    // Restart with a new scene and settings. Throws std::invalid_argument for
+    // settings the renderer would reject (a bad technique list); the session
+    // then keeps what it had.
+    void setScene(std::shared_ptr<const Scene> scene, const RenderSettings& settings);
+    void setSettings(const RenderSettings& settings);
+    void setPaused(bool paused);
+    void reset();
+    void setTarget(int spp, double seconds);  // 0 = no limit; rendering stops when one is reached
+    void requestTechniqueImages(const TechniqueImageRequest& request);
+
+    std::shared_ptr<const SessionSnapshot> snapshot() const;
+    // Blocks until the session is idle (target reached, paused, no scene or
+    // failed) with every command applied and the technique images up to date.
+    // Returns false on timeout.
+    bool waitUntilIdle(double timeoutSeconds) const;
+
+    // The last scene and settings commanded (rendering now or after the restart).
+    std::shared_ptr<const Scene> scene() const;
+    RenderSettings settings() const;
+    // Replays sample `sample` of pixel (x, y) with the session's scene and
+    // settings (the same numbers the render used for iteration `sample`).
+    // Returns false when there is no scene or the pixel is outside the image.
+    bool inspect(int x, int y, uint64_t sample, PathRecord& record) const;
+
+    // Box filter: each output pixel is the mean of factor x factor input
+    // pixels (partial blocks at the right/bottom edge average what they cover).
+    static Image downsample(const Image& img, int factor);
+
+private:
+    void run();
+    bool idleLocked() const;
+    void publish(bool withTechniques);
+    void cancelLocked();
+
+    const int threads_;
+    const bool background_;
+    mutable std::mutex mutex_;
+    std::condition_variable wake_;             // commands for the render thread
+    mutable std::condition_variable changed_;  // a new snapshot was published
+    // Commands (guarded by mutex_).
+    bool quit_ = false, restart_ = false, resetRequested_ = false, paused_ = false, requestChanged_ = false;
+    uint64_t commands_ = 0;  // +1 per command; snapshots say which they reflect
+    std::shared_ptr<const Scene> pendingScene_;
+    RenderSettings pendingSettings_;
+    int targetSpp_ = 0;
+    double targetSeconds_ = 0;
+    TechniqueImageRequest request_;
+    // Render-thread state; the pointers change only under mutex_.
+    std::shared_ptr<const Scene> scene_;
+    RenderSettings settings_;
+    std::unique_ptr<ProgressiveRenderer> renderer_;
+    std::shared_ptr<const TechniquePlan> plan_;
+    uint64_t generation_ = 0;
+    std::string error_;
+    std::shared_ptr<const SessionSnapshot> snapshot_;
+    std::thread thread_;
+};
+
+}  // namespace pl

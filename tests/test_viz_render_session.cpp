@@ -1,0 +1,200 @@
+// RenderSession: the background render loop behind the GUI. Its snapshots
+// must be the renderer's own numbers (compared with a ProgressiveRenderer run
+// on this thread), commands must restart/pause/reset as documented, bad
+// settings must be rejected with the old state kept, and switching scenes
+// while rendering must neither crash nor hang.
+#include <gtest/gtest.h>
+#include "renderer/render_session.h"
+#include "scenes/scene_library.h"
+
+using namespace pl;
+
+namespace {
+
+std::shared_ptr<const Scene> smallScene(const std::string& name = "cornell-smallvcm-diffuse", int size = 24) {
+    return std::make_shared<const Scene>(scenes::loadScene(name, size, size));
+}
+
+RenderSettings settings(int maxLength = 4) {
+    RenderSettings s;
+    s.maxLength = maxLength;
+    s.seed = 7;
+    return s;
+}
+
+}  // namespace
+
+TEST(RenderSession, SnapshotIsTheProgressiveRenderersImage) {
+    auto scene = smallScene();
+    RenderSession session(2);
+    session.setScene(scene, settings());
+    session.setTarget(3, 0);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    auto snap = session.snapshot();
+    EXPECT_EQ(snap->stats.state, SessionState::Done);
+    ASSERT_EQ(snap->stats.spp, 3u);
+
+    ProgressiveRenderer ref(*scene, settings(), true, 2);
+    for (int i = 0; i < 3; ++i) ref.renderIteration();
+    Image a = snap->image, b = ref.film().image();
+    ASSERT_EQ(a.rgb.size(), b.rgb.size());
+    // Splats (t <= 1) are added atomically in thread order: equal up to float rounding.
+    for (size_t i = 0; i < a.rgb.size(); ++i) EXPECT_NEAR(a.rgb[i], b.rgb[i], 1e-4f * (1.f + std::abs(b.rgb[i]))) << i;
+    EXPECT_EQ(snap->stats.techniqueBytes, ref.film().techniqueBytes());
+    EXPECT_EQ(snap->stats.perTechnique.size(), size_t(ref.integrator().plan().slotCount()));
+    EXPECT_GT(snap->stats.rays, 0u);
+    EXPECT_GT(snap->stats.samplesPerSecond, 0.0);
+}
+
+TEST(RenderSession, TechniqueImagesAreTheFilmsDownsampled) {
+    auto scene = smallScene();
+    RenderSession session(2);
+    session.setScene(scene, settings(3));
+    TechniqueImageRequest req;
+    req.kind = Film::TechniqueImage::Unweighted;
+    req.thumbnails = {{1, 2}, {2, 1}, {0, 3}, {3, 0}};  // (3,0) is impossible with a pinhole
+    req.factor = 4;
+    req.large = Technique{1, 2};
+    session.requestTechniqueImages(req);
+    session.setTarget(2, 0);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    auto snap = session.snapshot();
+    ASSERT_EQ(snap->techniqueSpp, 2u);
+    ASSERT_EQ(snap->thumbnails.size(), 3u);  // the impossible one is left out
+    ASSERT_TRUE(snap->large.has_value());
+    const Image& full = snap->large->image;
+    ASSERT_EQ(full.width, 24);
+    const TechniqueSnapshot& t12 = snap->thumbnails[0];
+    EXPECT_EQ(t12.st, (Technique{1, 2}));
+    ASSERT_EQ(t12.image.width, 6);
+    // A thumbnail pixel is the mean of a 4x4 block of the full-resolution image.
+    for (int y = 0; y < 6; ++y)
+        for (int x = 0; x < 6; ++x) {
+            Rgb sum(0.f);
+            for (int j = 0; j < 4; ++j)
+                for (int i = 0; i < 4; ++i) sum += full.at(4 * x + i, 4 * y + j);
+            Rgb mean = sum / 16.f, got = t12.image.at(x, y);
+            EXPECT_NEAR(got.x, mean.x, 1e-5f + 1e-5f * mean.x);
+            EXPECT_NEAR(got.z, mean.z, 1e-5f + 1e-5f * mean.z);
+        }
+    // The unweighted (1,2) image estimates direct light: not black.
+    float total = 0.f;
+    for (float v : full.rgb) total += v;
+    EXPECT_GT(total, 0.f);
+}
+
+TEST(RenderSession, DownsampleAveragesPartialBlocks) {
+    Image img(3, 1);
+    img.set(0, 0, Rgb(1.f));
+    img.set(1, 0, Rgb(3.f));
+    img.set(2, 0, Rgb(10.f));
+    Image d = RenderSession::downsample(img, 2);
+    ASSERT_EQ(d.width, 2);
+    EXPECT_FLOAT_EQ(d.at(0, 0).x, 2.f);
+    EXPECT_FLOAT_EQ(d.at(1, 0).x, 10.f);  // the partial block averages the one pixel it covers
+}
+
+TEST(RenderSession, SettingsRestartAndBadSettingsAreRejected) {
+    auto scene = smallScene();
+    RenderSession session(2);
+    session.setScene(scene, settings());
+    session.setTarget(2, 0);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    const uint64_t g0 = session.snapshot()->stats.generation;
+
+    RenderSettings bad = settings();
+    bad.techniques = "s0x";
+    EXPECT_THROW(session.setSettings(bad), std::invalid_argument);
+    EXPECT_EQ(session.settings().techniques, "all");  // kept
+
+    RenderSettings pt = settings();
+    pt.algorithm = Algorithm::PT;
+    session.setSettings(pt);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    auto snap = session.snapshot();
+    EXPECT_GT(snap->stats.generation, g0);
+    EXPECT_EQ(snap->settings.algorithm, Algorithm::PT);
+    EXPECT_EQ(snap->stats.spp, 2u);
+    EXPECT_FALSE(snap->plan->active(2, 1));  // light tracing's (s,1) is not part of PT
+    EXPECT_TRUE(snap->plan->active(1, 2));
+}
+
+TEST(RenderSession, PauseKeepsTheAccumulationAndResetClearsIt) {
+    auto scene = smallScene();
+    RenderSession session(2);
+    session.setScene(scene, settings());
+    session.setTarget(2, 0);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    session.setPaused(true);
+    session.setTarget(0, 0);  // no limit, but paused
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    auto paused = session.snapshot();
+    EXPECT_EQ(paused->stats.state, SessionState::Paused);
+    EXPECT_EQ(paused->stats.spp, 2u);
+    session.setTarget(3, 0);
+    session.setPaused(false);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    EXPECT_EQ(session.snapshot()->stats.spp, 3u);
+    session.reset();
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    auto after = session.snapshot();
+    EXPECT_GT(after->stats.generation, paused->stats.generation);
+    EXPECT_EQ(after->stats.spp, 3u);  // reset, then rendered to the target again
+}
+
+TEST(RenderSession, SwitchingScenesWhileRenderingNeitherCrashesNorHangs) {
+    std::vector<std::shared_ptr<const Scene>> scenes = {smallScene("cornell-smallvcm", 48), smallScene("furnace", 16),
+                                                        smallScene("point-over-plane", 16), smallScene("cornell-smallvcm-diffuse", 32)};
+    RenderSession session(2);
+    for (int round = 0; round < 3; ++round)
+        for (auto& s : scenes) session.setScene(s, settings(6));  // no waiting: each cancels the last
+    session.setTarget(1, 0);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    auto snap = session.snapshot();
+    EXPECT_EQ(snap->scene, scenes.back());
+    EXPECT_EQ(snap->stats.width, 32);
+    EXPECT_EQ(snap->stats.spp, 1u);
+}
+
+TEST(RenderSession, InspectReplaysTheRendersSample) {
+    auto scene = smallScene();
+    RenderSession session(1);
+    session.setScene(scene, settings());
+    PathRecord a, b;
+    ASSERT_TRUE(session.inspect(12, 15, 5, a));
+    BidirectionalIntegrator integ(*scene, settings());
+    struct Null : ContributionSink {
+        void add(const Contribution&) override {}
+    } sink;
+    BidirectionalIntegrator::Scratch sc;
+    integ.sample(12, 15, 5, sink, sc, &b);
+    EXPECT_EQ(a.light.size(), b.light.size());
+    EXPECT_EQ(a.eye.size(), b.eye.size());
+    ASSERT_EQ(a.techniques.size(), b.techniques.size());
+    for (size_t i = 0; i < a.techniques.size(); ++i) EXPECT_EQ(a.techniques[i].weight, b.techniques[i].weight);
+    EXPECT_EQ(a.pixelSum, b.pixelSum);
+    EXPECT_FALSE(session.inspect(-1, 0, 0, a));  // outside the image
+    EXPECT_FALSE(session.inspect(24, 0, 0, a));
+}
+
+TEST(RenderSession, SceneAndSettingsAreTheLastCommandedAtEveryMoment) {
+    // Also while the render thread rebuilds its renderer (large technique buffers).
+    auto big = smallScene("cornell-smallvcm", 256), small = smallScene("furnace", 16);
+    RenderSession session(2);
+    RenderSettings s = settings(10);
+    for (int i = 0; i < 20; ++i) {
+        auto scene = i % 2 ? small : big;
+        s.seed = uint64_t(i);
+        session.setScene(scene, s);
+        for (int j = 0; j < 50; ++j) {
+            ASSERT_EQ(session.scene(), scene);
+            ASSERT_EQ(session.settings().seed, uint64_t(i));
+            PathRecord rec;
+            ASSERT_TRUE(session.inspect(3, 3, 0, rec));
+        }
+    }
+    session.setTarget(1, 0);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    EXPECT_EQ(session.snapshot()->scene, small);
+    EXPECT_EQ(session.snapshot()->settings.seed, 19u);
+}

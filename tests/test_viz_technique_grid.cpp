@@ -1,0 +1,189 @@
+// The (s,t) technique grid drawn headless and read back: an enabled cell's
+// thumbnail is the technique image (box-filtered here, tone mapped here with
+// the sRGB formula), a disabled cell shows no image, an impossible cell is
+// hatched, weight thumbnails use viridis, and a length no enabled technique
+// covers is flagged.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <set>
+#include "renderer/render_session.h"
+#include "scenes/scene_library.h"
+#include "viz/canvas.h"
+#include "viz/colormap.h"
+#include "viz/headless_context.h"
+#include "viz/technique_grid.h"
+
+using namespace pl;
+using namespace pl::viz;
+
+namespace {
+
+int srgbByte(float linear) {
+    float v = std::clamp(linear, 0.f, 1.f);
+    float e = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.f / 2.4f) - 0.055f;
+    return int(std::lround(e * 255.f));
+}
+int byteOf(float c) { return int(std::lround(c * 255.f)); }
+
+struct Drawn {
+    GridLayout layout;
+    Rgba8Image shot;
+    std::shared_ptr<const SessionSnapshot> snap;
+};
+
+// Renders 24x24 pixels, K = 3, with `techniques`, and draws the grid of `kind`
+// with 12x12 thumbnails (2x2 blocks); the snapshot's `large` is technique `large`.
+Drawn drawGrid(const std::string& techniques, Film::TechniqueImage kind, Technique large, HeadlessContext&) {
+    auto scene = std::make_shared<const Scene>(scenes::loadScene("cornell-smallvcm-diffuse", 24, 24));
+    RenderSettings s;
+    s.maxLength = 3;
+    s.techniques = techniques;
+    RenderSession session(2);
+    session.setScene(scene, s);
+    TechniquePlan plan(*scene, s.maxLength, techniqueMask(s));
+    TechniqueImageRequest req;
+    req.kind = kind;
+    req.factor = 2;
+    for (const TechniqueInfo& i : plan.all())
+        if (i.possible && i.enabled) req.thumbnails.push_back(i.st);
+    req.large = large;
+    session.requestTechniqueImages(req);
+    session.setTarget(4, 0);
+    EXPECT_TRUE(session.waitUntilIdle(120));
+    Drawn d;
+    d.snap = session.snapshot();
+    TechniqueGrid grid;
+    grid.update(d.snap->thumbnails, ToneMap{});
+    d.layout = gridLayout(3, 12, 12, kind == Film::TechniqueImage::Weight);
+    Framebuffer fb;
+    fb.resize(d.layout.width, d.layout.height);
+    fb.bind();
+    Canvas c;
+    c.begin(d.layout.width, d.layout.height);
+    grid.draw(c, d.layout, plan, kind, "test", std::nullopt);
+    c.end();
+    d.shot = fb.read();
+    return d;
+}
+
+std::set<std::array<int, 3>> coloursIn(const Rgba8Image& img, const Rect& r) {
+    std::set<std::array<int, 3>> out;
+    for (int y = int(r.y0); y < int(r.y1); ++y)
+        for (int x = int(r.x0); x < int(r.x1); ++x) {
+            const uint8_t* p = img.at(x, y);
+            out.insert({p[0], p[1], p[2]});
+        }
+    return out;
+}
+
+class GridTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { context_ = new HeadlessContext(); }
+    static void TearDownTestSuite() {
+        delete context_;
+        context_ = nullptr;
+    }
+    static HeadlessContext* context_;
+};
+HeadlessContext* GridTest::context_ = nullptr;
+
+}  // namespace
+
+TEST_F(GridTest, ThumbnailsAreTheTechniqueImagesDisabledAndImpossibleCellsAreMarked) {
+    Drawn d = drawGrid("all,-s1t2", Film::TechniqueImage::Weighted, {2, 1}, *context_);
+    ASSERT_TRUE(d.snap->large.has_value());
+    const Image& full = d.snap->large->image;  // (2,1) at full resolution, from the film
+    // (2,1) is k = 2, s = 2: each thumbnail pixel = sRGB(mean of a 2x2 block).
+    Rect th = d.layout.thumbnail(2, 2);
+    ASSERT_EQ(int(th.width()), 12);
+    int lit = 0;
+    for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 12; ++x) {
+            Rgb m = (full.at(2 * x, 2 * y) + full.at(2 * x + 1, 2 * y) + full.at(2 * x, 2 * y + 1) + full.at(2 * x + 1, 2 * y + 1)) / 4.f;
+            const uint8_t* p = d.shot.at(int(th.x0) + x, int(th.y0) + y);
+            EXPECT_NEAR(p[0], srgbByte(m.x), 1) << x << "," << y;
+            EXPECT_NEAR(p[1], srgbByte(m.y), 1) << x << "," << y;
+            EXPECT_NEAR(p[2], srgbByte(m.z), 1) << x << "," << y;
+            lit += p[0] + p[1] + p[2] > 30;
+        }
+    EXPECT_GT(lit, 20);  // light tracing's (2,1) lights the walls: not a black thumbnail
+
+    // (1,2) is switched off: its cell shows the disabled colour (and the word "off"), no image.
+    auto disabled = coloursIn(d.shot, d.layout.thumbnail(2, 1));
+    std::array<int, 3> off = {byteOf(kDisabledCell.x), byteOf(kDisabledCell.y), byteOf(kDisabledCell.z)};
+    EXPECT_TRUE(disabled.count(off));
+    EXPECT_LE(disabled.size(), 3u);  // background and the text's colour only
+    // ... and its on/off box is empty while an enabled cell's box is ticked (green).
+    auto boxColours = [&](int k, int s) { return coloursIn(d.shot, d.layout.checkbox(k, s)); };
+    auto hasGreen = [](const std::set<std::array<int, 3>>& cs) {
+        for (auto& c : cs)
+            if (c[1] > 150 && c[0] < 120 && c[2] < 140) return true;
+        return false;
+    };
+    EXPECT_FALSE(hasGreen(boxColours(2, 1)));
+    EXPECT_TRUE(hasGreen(boxColours(2, 2)));
+
+    // (3,0) needs a lens, the camera is a pinhole: hatched in exactly the two hatch greys.
+    auto impossible = coloursIn(d.shot, d.layout.thumbnail(2, 3));
+    std::set<std::array<int, 3>> hatch = {
+        {byteOf(kImpossibleCell.x), byteOf(kImpossibleCell.y), byteOf(kImpossibleCell.z)},
+        {byteOf(kImpossibleHatch.x), byteOf(kImpossibleHatch.y), byteOf(kImpossibleHatch.z)}};
+    EXPECT_EQ(impossible, hatch);
+}
+
+TEST_F(GridTest, WeightThumbnailsUseViridisAndStayInZeroOne) {
+    Drawn d = drawGrid("all", Film::TechniqueImage::Weight, {1, 2}, *context_);
+    ASSERT_TRUE(d.snap->large.has_value());
+    const Image& w = d.snap->large->image;
+    Rect th = d.layout.thumbnail(2, 1);  // (1,2)
+    for (int y = 0; y < 12; y += 3)
+        for (int x = 0; x < 12; x += 3) {
+            float m = (w.at(2 * x, 2 * y).x + w.at(2 * x + 1, 2 * y).x + w.at(2 * x, 2 * y + 1).x + w.at(2 * x + 1, 2 * y + 1).x) / 4.f;
+            ASSERT_GE(m, 0.f);
+            ASSERT_LE(m, 1.f + 1e-5f);
+            Rgb c = viridis(m);
+            const uint8_t* p = d.shot.at(int(th.x0) + x, int(th.y0) + y);
+            EXPECT_NEAR(p[0], byteOf(c.x), 1);
+            EXPECT_NEAR(p[1], byteOf(c.y), 1);
+            EXPECT_NEAR(p[2], byteOf(c.z), 1);
+        }
+    EXPECT_GT(d.layout.legend.width(), 0.f);  // the 0..1 legend is part of the weight grid
+}
+
+TEST_F(GridTest, UncoveredLengthIsWarned) {
+    Drawn d = drawGrid("all,-k2", Film::TechniqueImage::Weighted, {1, 2}, *context_);
+    Scene scene = scenes::loadScene("cornell-smallvcm-diffuse", 8, 8);
+    RenderSettings s;
+    s.maxLength = 3;
+    s.techniques = "all,-k2";
+    TechniquePlan plan(scene, 3, techniqueMask(s));
+    EXPECT_NE(uncoveredWarning(plan).find("k = 2"), std::string::npos);
+    EXPECT_EQ(uncoveredWarning(TechniquePlan(scene, 3, TechniqueMask::all(3))), "");
+    // Red text in the warning line and on the row header k=2, not on k=1.
+    auto redIn = [&](const Rect& r) {
+        int n = 0;
+        for (const auto& c : coloursIn(d.shot, r)) n += c[0] > 200 && c[1] < 150 && c[2] < 140;
+        return n;
+    };
+    EXPECT_GT(redIn(d.layout.warning), 0);
+    EXPECT_GT(redIn(d.layout.rowHeader(2)), 0);
+    EXPECT_EQ(redIn(d.layout.rowHeader(1)), 0);
+}
+
+TEST(GridLayoutTest, HitsFindCellsBoxesAndHeaders) {
+    GridLayout l = gridLayout(4, 20, 16, false);
+    Rect c = l.cell(3, 2), b = l.checkbox(3, 2);
+    GridHit h = gridHit(l, {c.x0 + 3, c.y0 + 3});
+    EXPECT_EQ(h.kind, GridHit::Cell);
+    EXPECT_EQ(h.s, 2);
+    EXPECT_EQ(h.t, 2);
+    EXPECT_EQ(h.k, 3);
+    EXPECT_EQ(gridHit(l, {(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2}).kind, GridHit::Checkbox);
+    EXPECT_EQ(gridHit(l, {10, (l.rowHeader(4).y0 + l.rowHeader(4).y1) / 2}).k, 4);
+    Rect ch = l.columnHeader(5);
+    GridHit col = gridHit(l, {(ch.x0 + ch.x1) / 2, (ch.y0 + ch.y1) / 2});
+    EXPECT_EQ(col.kind, GridHit::Column);
+    EXPECT_EQ(col.s, 5);
+    Rect empty = l.cell(1, 4);  // k = 1 has only s = 0..2
+    EXPECT_EQ(gridHit(l, {empty.x0 + 3, empty.y0 + 3}).kind, GridHit::None);
+}

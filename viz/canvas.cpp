@@ -1,0 +1,205 @@
+#include "canvas.h"
+#include <cmath>
+
+#include <stb_easy_font.h>
+
+namespace pl::viz {
+
+namespace {
+const char* kVertex = R"(#version 330 core
+layout(location = 0) in vec2 aPos;
+layout(location = 1) in vec2 aUv;
+layout(location = 2) in vec4 aColour;
+uniform vec2 uSize;
+out vec2 vUv;
+out vec4 vColour;
+void main() {
+    vUv = aUv;
+    vColour = aColour;
+    gl_Position = vec4(aPos.x / uSize.x * 2.0 - 1.0, 1.0 - aPos.y / uSize.y * 2.0, 0.0, 1.0);
+}
+)";
+const char* kFragment = R"(#version 330 core
+in vec2 vUv;
+in vec4 vColour;
+uniform sampler2D uTexture;
+out vec4 fragColour;
+void main() { fragColour = vColour * texture(uTexture, vUv); }
+)";
+}  // namespace
+
+Canvas::Canvas() : shader_(std::make_unique<ShaderProgram>(kVertex, kFragment)) {
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &vbo_);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, p)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, uv)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, c)));
+    glBindVertexArray(0);
+    const uint8_t white[4] = {255, 255, 255, 255};
+    glGenTextures(1, &white_);
+    glBindTexture(GL_TEXTURE_2D, white_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
+Canvas::~Canvas() {
+    glDeleteBuffers(1, &vbo_);
+    glDeleteVertexArrays(1, &vao_);
+    glDeleteTextures(1, &white_);
+}
+
+void Canvas::begin(int width, int height) {
+    width_ = width;
+    height_ = height;
+    vertices_.clear();
+    commands_.clear();
+    clips_.clear();
+}
+
+void Canvas::push(const Vertex& v, GLuint tex) {
+    const bool clipped = !clips_.empty();
+    const Rect clip = clipped ? clips_.back() : Rect{};
+    if (commands_.empty() || commands_.back().texture != tex || commands_.back().clipped != clipped ||
+        (clipped && (commands_.back().clip.x0 != clip.x0 || commands_.back().clip.y0 != clip.y0 ||
+                     commands_.back().clip.x1 != clip.x1 || commands_.back().clip.y1 != clip.y1)))
+        commands_.push_back({tex, clip, clipped, vertices_.size(), 0});
+    vertices_.push_back(v);
+    ++commands_.back().count;
+}
+
+void Canvas::quad(glm::vec2 a, glm::vec2 b, glm::vec2 c, glm::vec2 d, const Colour& col, GLuint tex, glm::vec2 ua,
+                  glm::vec2 ub, glm::vec2 uc, glm::vec2 ud) {
+    GLuint t = tex ? tex : white_;
+    push({a, ua, col}, t);
+    push({b, ub, col}, t);
+    push({c, uc, col}, t);
+    push({a, ua, col}, t);
+    push({c, uc, col}, t);
+    push({d, ud, col}, t);
+}
+
+void Canvas::rect(const Rect& r, const Colour& c) { quad({r.x0, r.y0}, {r.x1, r.y0}, {r.x1, r.y1}, {r.x0, r.y1}, c); }
+
+void Canvas::rectOutline(const Rect& r, float t, const Colour& c) {
+    rect({r.x0, r.y0, r.x1, r.y0 + t}, c);
+    rect({r.x0, r.y1 - t, r.x1, r.y1}, c);
+    rect({r.x0, r.y0 + t, r.x0 + t, r.y1 - t}, c);
+    rect({r.x1 - t, r.y0 + t, r.x1, r.y1 - t}, c);
+}
+
+void Canvas::line(glm::vec2 a, glm::vec2 b, float width, const Colour& c) {
+    glm::vec2 d = b - a;
+    float len = glm::length(d);
+    if (!(len > 1e-6f)) return;
+    glm::vec2 n = glm::vec2(-d.y, d.x) / len * (width * 0.5f);
+    quad(a - n, b - n, b + n, a + n, c);
+}
+
+void Canvas::dashedLine(glm::vec2 a, glm::vec2 b, float width, float dash, float gap, const Colour& c) {
+    glm::vec2 d = b - a;
+    float len = glm::length(d);
+    if (!(len > 1e-6f)) return;
+    glm::vec2 u = d / len;
+    for (float s = 0.f; s < len; s += dash + gap) line(a + u * s, a + u * std::min(s + dash, len), width, c);
+}
+
+void Canvas::triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c, const Colour& col) {
+    push({a, {0, 0}, col}, white_);
+    push({b, {0, 0}, col}, white_);
+    push({c, {0, 0}, col}, white_);
+}
+
+void Canvas::disc(glm::vec2 centre, float radius, const Colour& c) {
+    const int n = 24;
+    for (int i = 0; i < n; ++i) {
+        float a0 = 2.f * 3.14159265f * i / n, a1 = 2.f * 3.14159265f * (i + 1) / n;
+        triangle(centre, centre + radius * glm::vec2(std::cos(a0), std::sin(a0)),
+                 centre + radius * glm::vec2(std::cos(a1), std::sin(a1)), c);
+    }
+}
+
+void Canvas::ring(glm::vec2 centre, float radius, float width, const Colour& c) {
+    const int n = 32;
+    for (int i = 0; i < n; ++i) {
+        float a0 = 2.f * 3.14159265f * i / n, a1 = 2.f * 3.14159265f * (i + 1) / n;
+        glm::vec2 d0(std::cos(a0), std::sin(a0)), d1(std::cos(a1), std::sin(a1));
+        quad(centre + d0 * (radius - width * 0.5f), centre + d1 * (radius - width * 0.5f),
+             centre + d1 * (radius + width * 0.5f), centre + d0 * (radius + width * 0.5f), c);
+    }
+}
+
+float Canvas::textWidth(const std::string& s, int scale) {
+    return float(stb_easy_font_width(const_cast<char*>(s.c_str())) * scale);
+}
+
+float Canvas::textHeight(int scale) { return 10.f * float(scale); }
+
+float Canvas::text(float x, float y, const std::string& s, int scale, const Colour& c) {
+    if (s.empty()) return 0.f;
+    // stb_easy_font emits quads of 4 vertices (x, y, z, rgba8) = 16 bytes.
+    std::vector<char> buffer(s.size() * 1024 + 64);  // up to 16 segments of 64 bytes per glyph
+    int quads = stb_easy_font_print(0.f, 0.f, const_cast<char*>(s.c_str()), nullptr, buffer.data(), int(buffer.size()));
+    const float* v = reinterpret_cast<const float*>(buffer.data());
+    const float k = float(scale);
+    for (int q = 0; q < quads; ++q) {
+        glm::vec2 p[4];
+        for (int i = 0; i < 4; ++i) p[i] = {x + v[(q * 4 + i) * 4] * k, y + v[(q * 4 + i) * 4 + 1] * k};
+        quad(p[0], p[1], p[2], p[3], c);
+    }
+    return textWidth(s, scale);
+}
+
+float Canvas::label(float x, float y, const std::string& s, int scale, const Colour& c, const Colour& box) {
+    float w = textWidth(s, scale);
+    rect({x - 2.f * scale, y - 1.f * scale, x + w + 1.f * scale, y + textHeight(scale) - 1.f * scale}, box);
+    return text(x, y, s, scale, c);
+}
+
+void Canvas::image(GLuint texture, const Rect& r, glm::vec2 uv0, glm::vec2 uv1, const Colour& tint) {
+    quad({r.x0, r.y0}, {r.x1, r.y0}, {r.x1, r.y1}, {r.x0, r.y1}, tint, texture, uv0, {uv1.x, uv0.y}, uv1,
+         {uv0.x, uv1.y});
+}
+
+void Canvas::pushClip(const Rect& r) { clips_.push_back(r); }
+void Canvas::popClip() {
+    if (!clips_.empty()) clips_.pop_back();
+}
+
+void Canvas::end() {
+    if (vertices_.empty()) return;
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    shader_->use();
+    glUniform2f(shader_->uniform("uSize"), float(width_), float(height_));
+    glUniform1i(shader_->uniform("uTexture"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices_.size() * sizeof(Vertex)), vertices_.data(), GL_STREAM_DRAW);
+    for (const Command& c : commands_) {
+        if (c.clipped) {
+            glEnable(GL_SCISSOR_TEST);
+            // GL scissor counts rows from the bottom.
+            glScissor(int(c.clip.x0), int(float(height_) - c.clip.y1), int(c.clip.width()), int(c.clip.height()));
+        } else {
+            glDisable(GL_SCISSOR_TEST);
+        }
+        glBindTexture(GL_TEXTURE_2D, c.texture);
+        glDrawArrays(GL_TRIANGLES, GLint(c.first), GLsizei(c.count));
+    }
+    glDisable(GL_SCISSOR_TEST);
+    glBindVertexArray(0);
+    glDisable(GL_BLEND);
+    vertices_.clear();
+    commands_.clear();
+}
+
+}  // namespace pl::viz

@@ -1,0 +1,66 @@
+// The (s,t) technique grid: rows are path lengths k = 1..K, columns
+// s = 0..k+1 (t = k+1-s). Each cell shows that technique's weighted image,
+// unweighted image or mean MIS weight (viridis, with a 0..1 legend), an
+// on/off box, and is hatched grey when the scene makes the technique
+// impossible. Rows no enabled technique covers are flagged, with a warning
+// line under the grid.
+#pragma once
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+#include "canvas.h"
+#include "renderer/render_session.h"
+#include "tone_map.h"
+
+namespace pl::viz {
+
+inline const Colour kDisabledCell{0.20f, 0.20f, 0.22f, 1.f};
+inline const Colour kImpossibleCell{0.36f, 0.36f, 0.36f, 1.f};
+inline const Colour kImpossibleHatch{0.46f, 0.46f, 0.46f, 1.f};
+inline const Colour kGridBackground{0.10f, 0.10f, 0.11f, 1.f};
+
+const char* techniqueImageName(Film::TechniqueImage kind);  // "weighted", "unweighted", "weight"
+bool parseTechniqueImage(const std::string& name, Film::TechniqueImage& out);
+
+struct GridLayout {
+    int maxLength = 0;
+    int thumbWidth = 0, thumbHeight = 0;
+    float cellWidth = 0, cellHeight = 0, gap = 6;
+    float headerWidth = 0, headerHeight = 0, titleHeight = 0;
+    Rect warning, legend;
+    int width = 0, height = 0;
+
+    Rect cell(int k, int s) const;
+    Rect thumbnail(int k, int s) const;  // thumbWidth x thumbHeight, whole pixels
+    Rect checkbox(int k, int s) const;
+    Rect rowHeader(int k) const;
+    Rect columnHeader(int s) const;
+};
+GridLayout gridLayout(int maxLength, int thumbWidth, int thumbHeight, bool legend);
+
+struct GridHit {
+    enum Kind { None, Cell, Checkbox, Row, Column } kind = None;
+    int s = -1, t = -1, k = -1;
+};
+GridHit gridHit(const GridLayout& layout, glm::vec2 p);
+
+class TechniqueGrid {
+public:
+    // Tone maps and uploads the thumbnails (weights through viridis).
+    void update(const std::vector<TechniqueSnapshot>& thumbnails, const ToneMap& tm);
+    void clear() { textures_.clear(); }
+    // `plan`: the techniques as the user set them (possible / enabled / reason).
+    void draw(Canvas& c, const GridLayout& layout, const TechniquePlan& plan, Film::TechniqueImage kind,
+              const std::string& title, std::optional<Technique> highlight) const;
+    bool hasThumbnail(const Technique& t) const { return textures_.count({t.s, t.t}) != 0; }
+
+private:
+    std::map<std::pair<int, int>, std::unique_ptr<Texture>> textures_;
+};
+
+// "no enabled technique samples k = 3, 5: their light is missing", or "".
+std::string uncoveredWarning(const TechniquePlan& plan);
+
+}  // namespace pl::viz
