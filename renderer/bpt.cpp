@@ -191,7 +191,7 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
     float prevCos = light.isFinite() ? e.cosAtLight : 1.f;
     const bool lens = !camera_.isPinhole();
 
-    for (int i = 1;; ++i) {
+    for (int i = 1; i < nL; ++i) {  // y_i (or the lens, for t = 0) would be the (i+1)-th light vertex
         Hit hit;
         ++sc.rays;
         bool found = scene_.intersect(origin, dir, tMin, kInf, hit);
@@ -257,7 +257,7 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
                 }
             }
         }
-        if (!found || i >= nL) break;
+        if (!found) break;
 
         PathVertex v;
         v.p = hit.p;
@@ -512,7 +512,7 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
         d.pL.resize(k + 1);
         d.pE.resize(k + 1);
         d.delta.resize(k + 1);
-        for (int i = 0; i < s; ++i) {
+        for (int i = 0; i < s && i < nL; ++i) {  // (s = 1 fills y0 from its own light sample)
             d.pL[i] = sc.light[i].pdfFwd;
             d.pE[i] = sc.light[i].pdfRev;
             d.delta[i] = sc.light[i].delta;
@@ -570,7 +570,7 @@ void BidirectionalIntegrator::connect(CounterRng& rng, int px, int py, Scratch& 
                 if (finiteL) {
                     c.visible = scene_.visible(z.p, z.n, is.position, L.isDelta() ? Vec3(0.f) : nl);
                 } else {
-                    c.visible = !scene_.occluded(z.p, is.dirToLight, scene_.rayEpsilon(z.p, z.n, is.dirToLight), kInf);
+                    c.visible = scene_.unoccluded(z.p, z.n, is.dirToLight);
                 }
                 ++sc.rays;
                 if (needDens) {

@@ -136,12 +136,13 @@ TechniquePlan::TechniquePlan(const Scene& scene, int maxLength, const TechniqueM
             if (info.possible && !info.enabled) fullMask_ = false;
             infos_.push_back(info);
         }
-    // Longest subpaths any active technique needs.
+    // Longest subpaths any active technique needs. Next-event estimation (s = 1,
+    // t >= 2) samples its own light vertex: path tracing traces no light subpath.
     for (TechniqueInfo& info : infos_)
         if (info.possible && info.enabled) {
             info.slot = slots_++;
             slotTechniques_.push_back(info.st);
-            maxS_ = std::max(maxS_, info.st.s);
+            if (info.st.s >= 2 || info.st.t <= 1) maxS_ = std::max(maxS_, info.st.s);
             maxT_ = std::max(maxT_, info.st.t);
         }
 }
