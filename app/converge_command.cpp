@@ -11,9 +11,13 @@
 //   DIR/equal_time.png   each configuration's image at the same time, with
 //                        its spp and error, and its error heat map,
 // and prints the table: error, spp, efficiency 1 / (relMSE * seconds).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <tuple>
 #include <unistd.h>
 #include "convergence_commands.h"
 #include "renderer/analytic_reference.h"
@@ -64,6 +68,53 @@ std::string fmt(const char* f, double v) {
     return buf;
 }
 
+// Stops that bring the reference's 95th percentile of luminance down to 0.8 (never brighten).
+float autoExposure(const Image& ref) {
+    std::vector<float> lum;
+    for (int y = 0; y < ref.height; ++y)
+        for (int x = 0; x < ref.width; ++x) lum.push_back(luminance(ref.at(x, y)));
+    if (lum.empty()) return 0.f;
+    auto p95 = lum.begin() + std::ptrdiff_t(0.95 * double(lum.size() - 1));
+    std::nth_element(lum.begin(), p95, lum.end());
+    return *p95 > 0.8f ? -std::log2(*p95 / 0.8f) : 0.f;
+}
+
+// Per configuration and path length k: every technique's error at the end of the budget
+// (mean over the runs), the best marked with '*'.
+void printTechniqueTable(const std::string& label, const std::vector<std::vector<Checkpoint>>& finals) {
+    std::map<std::pair<int, int>, std::pair<double, int>> acc;  // (k, s) -> (sum relMSE, runs)
+    for (const auto& run : finals)
+        for (const Checkpoint& c : run)
+            for (const TechniqueError& t : c.techniques) {
+                auto& a = acc[{t.st.k(), t.st.s}];
+                a.first += t.error.relMse;
+                a.second += 1;
+            }
+    if (acc.empty()) return;
+    std::printf("%s: relMSE of each unweighted technique image against the reference's length-k part (* best)\n", label.c_str());
+    int k = -1;
+    double best = INFINITY;
+    std::string line;
+    auto flush = [&] {
+        if (k >= 0) std::printf("  k=%d:%s\n", k, line.c_str());
+    };
+    std::vector<std::tuple<int, int, double>> rows;
+    for (const auto& [key, a] : acc) rows.emplace_back(key.first, key.second, a.first / a.second);
+    for (size_t i = 0; i < rows.size(); ++i) {
+        auto [kk, s, e] = rows[i];
+        if (kk != k) {
+            flush();
+            k = kk;
+            line.clear();
+            best = INFINITY;
+            for (size_t j = i; j < rows.size() && std::get<0>(rows[j]) == kk; ++j) best = std::min(best, std::get<2>(rows[j]));
+        }
+        line += "  (" + std::to_string(s) + "," + std::to_string(kk + 1 - s) + ") " + fmt("%.2e", e) + (e == best ? "*" : " ");
+    }
+    flush();
+}
+
+
 }  // namespace
 
 int convergeCommand(const ConvergeOptions& co) {
@@ -104,6 +155,7 @@ int convergeCommand(const ConvergeOptions& co) {
     }
     const bool tty = isatty(fileno(stderr));
     std::vector<ConvergenceSeries> series;
+    std::vector<std::pair<std::string, std::vector<std::vector<Checkpoint>>>> techniqueTables;
     std::vector<ConvergenceRun> firstRuns;
     std::vector<SampleCounters> counters;
     for (const ConvergenceConfig& cfg : configs) {
@@ -144,6 +196,12 @@ int convergeCommand(const ConvergeOptions& co) {
         }
         if (!o.quiet && tty) std::fprintf(stderr, "\n");
         series.push_back(summarise(cfg.label, runs));
+        if (co.perTechnique) {
+            std::vector<std::vector<Checkpoint>> finals;
+            for (const ConvergenceRun& r : runs)
+                if (!r.points.empty()) finals.push_back({r.points.back()});
+            techniqueTables.push_back({cfg.label, std::move(finals)});
+        }
         firstRuns.push_back(std::move(runs[0]));
         counters.push_back(total);
     }
@@ -182,6 +240,7 @@ int convergeCommand(const ConvergeOptions& co) {
     }
     if (ref.relMseFloor > 0)
         std::printf("the reference's own noise adds about %.2e to every relMSE above (its floor)\n", ref.relMseFloor);
+    for (const auto& [label, finals] : techniqueTables) printTechniqueTable(label, finals);
 
 #ifdef PATHLAB_HAVE_GUI
     viz::HeadlessContext context;  // throws with the reason when there is no OpenGL
@@ -204,7 +263,8 @@ int convergeCommand(const ConvergeOptions& co) {
     viz::EqualTimeSheet sheet;
     sheet.title = scene.name + ": every configuration after " +
                   (o.seconds > 0 ? fmt("%.3g s", o.seconds) : std::to_string(o.spp) + " spp") + " (run 0), and its error";
-    sheet.tone.exposure = co.exposure;
+    sheet.tone.exposure = std::isnan(co.exposure) ? autoExposure(ref.image) : co.exposure;
+    sheet.title += ", exposure " + fmt("%+.1f", sheet.tone.exposure) + " stops";
     sheet.reference.title = "reference";
     sheet.reference.image = ref.image;
     if (co.reference.empty())

@@ -2,6 +2,7 @@
 // error against run time, and numerical stability on extreme cases.
 // Each returns the process exit code.
 #pragma once
+#include <limits>
 #include <string>
 #include "commands.h"
 
@@ -22,7 +23,7 @@ struct ConvergeOptions {
     int checkpoints = 8;
     bool perTechnique = false;
     std::string outDir;
-    float exposure = 0.f;  // stops, for the equal-time sheet
+    float exposure = std::numeric_limits<float>::quiet_NaN();  // stops, for the equal-time sheet; NaN: automatic
 };
 int convergeCommand(const ConvergeOptions& o);
 

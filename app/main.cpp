@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     converge->add_option("--size", size, "image size WxH (default: the scene's)");
     converge->add_option("--seed", o.settings.seed, "seed of run 0 (run r uses seed + r)")->capture_default_str();
     converge->add_option("--threads", o.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
-    converge->add_option("--exposure", convOpt.exposure, "exposure of the equal-time sheet in stops");
+    converge->add_option("--exposure", convOpt.exposure, "exposure of the equal-time sheet in stops (default: the reference's 95th percentile at 0.8)");
     converge->add_flag("--rr", o.settings.russianRoulette, "Russian roulette in every configuration");
     converge->add_flag("--per-technique", convOpt.perTechnique, "also the error of every unweighted (s,t) image (techniques.csv)");
     converge->add_flag("--quiet", o.quiet, "print only the table");

@@ -17,8 +17,8 @@
 // the variances) is within +-5. Light tracing is left out of the comparison
 // where its samples cannot reach the view in any reasonable time (said so).
 // Exit status 1 when a case fails. The short mode (CI, ctest "stress") runs
-// in about a minute on 2 cores; --long renders 8x the samples and runs BPT
-// on the 1000-segment furnace too.
+// in under a minute on 2 cores; --long (a benchmark, about 4 minutes)
+// renders 8x the samples and runs BPT on the 1000-segment furnace too.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -50,6 +50,7 @@ struct StressConfig {
     bool compared = true;  // part of the error check (else only the sample audit, for the reason `why`)
     std::string why;
     int sppScale = 1;      // light tracing: cheap samples, most of them miss the view
+    int fixedSpp = 0;      // > 0: this many in both modes (BPT over 1000 segments: 5e5 connections a sample)
 };
 
 struct StressCase {
@@ -120,6 +121,7 @@ std::vector<StressCase> stressCases() {
         f[2].recordStride = 31;
         f[3].recordStride = 0;
         f[3].longOnly = true;
+        f[3].fixedSpp = 8;
         add("furnace-albedo-0.999", true, 16, f);
     }
     for (const char* s : {"scale-1e-4-plane", "scale-1e4-plane"}) add(s, true, 256, ptLtBpt(4));
@@ -245,7 +247,7 @@ int stressCommand(const StressOptions& o) {
             if (cfg.longOnly && !o.longMode) continue;
             ConfigResult r;
             r.config = cfg;
-            r.spp = (o.longMode ? 8 * c.spp : c.spp) * cfg.sppScale;
+            r.spp = cfg.fixedSpp > 0 ? cfg.fixedSpp : (o.longMode ? 8 * c.spp : c.spp) * cfg.sppScale;
             BidirectionalIntegrator integ(scene, cfg.settings);
             Film film(scene.camera.width(), scene.camera.height(), &integ.plan(), false);
             auto t0 = std::chrono::steady_clock::now();
@@ -293,9 +295,9 @@ int stressCommand(const StressOptions& o) {
                 std::string label = cfg.label;
                 std::replace(label.begin(), label.end(), ' ', '_');
                 std::replace(label.begin(), label.end(), ':', '_');
-                writeImage(o.imagesDir + "/" + c.name + "_" + label + ".pfm", r.image);
+                writeImage(o.imagesDir + "/" + c.name + "_" + label + ".exr", r.image);
                 if (analytic && &cfg == &c.configs.front())
-                    writeImage(o.imagesDir + "/" + c.name + "_closed_form.pfm", analytic->image(cfg.settings.maxLength));
+                    writeImage(o.imagesDir + "/" + c.name + "_closed_form.exr", analytic->image(cfg.settings.maxLength));
             }
             caseOk = caseOk && ok;
             results.push_back(std::move(r));

@@ -185,16 +185,16 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
     Rgb beta = e.energy / (pick * e.emissionPdfW);
     Vec3 dir = e.direction;
     Vec3 origin = e.position;
+    Vec3 originN = light.isArea() ? e.normal : Vec3(0.f);  // the surface the ray leaves (0: none)
     float tMin = light.isArea() ? scene_.rayEpsilon(origin) : 0.f;
     float prevPdfW = e.emissionPdfW / e.emissionPosPdf;  // direction (or disk) density
     float prevRevW = 0.f;
-    float prevCos = light.isFinite() ? e.cosAtLight : 1.f;
     const bool lens = !camera_.isPinhole();
 
     for (int i = 1; i < nL; ++i) {  // y_i (or the lens, for t = 0) would be the (i+1)-th light vertex
         Hit hit;
         ++sc.rays;
-        bool found = scene_.intersect(origin, dir, tMin, kInf, hit);
+        bool found = scene_.intersect(origin, originN, dir, tMin, kInf, hit);
         const PathVertex& prev = sc.light[i - 1];
         // t = 0: the light subpath enters the lens (technique s = i + 1, k = i).
         if (lens && i <= plan_.maxLength() && plan_.active(i + 1, 0)) {
@@ -300,8 +300,8 @@ void BidirectionalIntegrator::traceLight(CounterRng& rng, Scratch& sc, Contribut
         p.pdfRev = (p.kind == VertexKind::Light && light.isDelta()) ? 0.f : toArea(bs.pdfRev, v.p, p);
         prevPdfW = bs.pdfFwd;
         prevRevW = bs.pdfRev;
-        prevCos = std::abs(glm::dot(hit.ng, bs.dir));
         origin = v.p;
+        originN = v.n;
         tMin = scene_.rayEpsilon(v.p);
         dir = bs.dir;
     }
@@ -332,13 +332,14 @@ void BidirectionalIntegrator::traceEye(CounterRng& rng, int px, int py, Scratch&
 
     Rgb beta(1.f);
     Vec3 origin = cr.lensPoint, dir = cr.dir;
+    Vec3 originN(0.f);  // the surface the ray leaves (0: the camera)
     float tMin = 0.f;
     float prevPdfW = cr.pdfDirW, prevRevW = 0.f, prevCos = cr.cosAtCamera;
 
     for (int i = 1;; ++i) {
         Hit hit;
         ++sc.rays;
-        bool found = scene_.intersect(origin, dir, tMin, kInf, hit);
+        bool found = scene_.intersect(origin, originN, dir, tMin, kInf, hit);
         const PathVertex& prev = sc.eye[i - 1];
         const int k = i;  // s = 0 technique (0, i + 1) has length i
         if (!found) {
@@ -482,6 +483,7 @@ void BidirectionalIntegrator::traceEye(CounterRng& rng, int px, int py, Scratch&
         prevRevW = bs.pdfRev;
         prevCos = std::abs(glm::dot(hit.ng, bs.dir));
         origin = v.p;
+        originN = v.n;
         tMin = scene_.rayEpsilon(v.p);
         dir = bs.dir;
     }

@@ -43,6 +43,7 @@ std::vector<ConvergenceConfig> parseConfigurations(const std::string& list, cons
         std::string head = item.substr(0, item.find(':'));
         c.settings.algorithm = head == "pt" ? Algorithm::PT : head == "lt" ? Algorithm::LT : Algorithm::BPT;
         std::string rest = item.size() > head.size() ? item.substr(head.size() + 1) : "";
+        if (item.size() > head.size() && rest.empty()) throw std::invalid_argument("--algos: nothing after ':' in '" + item + "'");
         while (!rest.empty()) {
             if (rest.rfind("mask=", 0) == 0) {
                 c.settings.techniques = rest.substr(5);

@@ -47,6 +47,27 @@ size_t Scene::triangleCount() const {
 namespace {
 
 // Ray-sphere in double precision (robust for large spheres and origins inside).
+// The roots t0 <= t1 of a ray with a sphere, in double. A ray that starts ON the sphere (a
+// vertex on it, off by float rounding: within 4e-7 of the larger of |o| and r) meets it only
+// at the other root; the root near 0 is its own origin, which rounding can put up to
+// 4e-7 / cos away when the ray leaves at a grazing angle (it would be hit again).
+bool sphereRoots(const Sphere& s, const glm::dvec3& o, const glm::dvec3& d, double& t0, double& t1) {
+    const glm::dvec3 c(s.center), oc = o - c;
+    const double r = s.radius, a = glm::dot(d, d), b = glm::dot(oc, d), cc = glm::dot(oc, oc) - r * r;
+    const double m = std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z), r});
+    if (std::abs(std::sqrt(glm::dot(oc, oc)) - r) <= 4e-7 * m) {
+        t0 = t1 = -2.0 * b / a;  // the other root
+        return true;
+    }
+    double disc = b * b - a * cc;
+    if (disc < 0) return false;
+    double sq = std::sqrt(disc);
+    t0 = (-b - sq) / a;
+    t1 = (-b + sq) / a;
+    return true;
+}
+
+// Ray-sphere in double precision (robust for large spheres and origins inside).
 void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
     if (!args->valid[0]) return;
     auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
@@ -54,12 +75,8 @@ void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
     RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
     RTCRay& ray = rh->ray;
     glm::dvec3 o(ray.org_x, ray.org_y, ray.org_z), d(ray.dir_x, ray.dir_y, ray.dir_z), c(s.center);
-    glm::dvec3 oc = o - c;
-    double a = glm::dot(d, d), b = glm::dot(oc, d), cc = glm::dot(oc, oc) - double(s.radius) * s.radius;
-    double disc = b * b - a * cc;
-    if (disc < 0) return;
-    double sq = std::sqrt(disc);
-    double t0 = (-b - sq) / a, t1 = (-b + sq) / a;
+    double t0, t1;
+    if (!sphereRoots(s, o, d, t0, t1)) return;
     double t = t0 > ray.tnear ? t0 : t1;
     if (t <= ray.tnear || t >= ray.tfar) return;
     ray.tfar = float(t);
@@ -78,13 +95,9 @@ void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
     auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
     const Sphere& s = spheres[args->primID];
     RTCRay* ray = reinterpret_cast<RTCRay*>(args->ray);
-    glm::dvec3 o(ray->org_x, ray->org_y, ray->org_z), d(ray->dir_x, ray->dir_y, ray->dir_z), c(s.center);
-    glm::dvec3 oc = o - c;
-    double a = glm::dot(d, d), b = glm::dot(oc, d), cc = glm::dot(oc, oc) - double(s.radius) * s.radius;
-    double disc = b * b - a * cc;
-    if (disc < 0) return;
-    double sq = std::sqrt(disc);
-    double t0 = (-b - sq) / a, t1 = (-b + sq) / a;
+    glm::dvec3 o(ray->org_x, ray->org_y, ray->org_z), d(ray->dir_x, ray->dir_y, ray->dir_z);
+    double t0, t1;
+    if (!sphereRoots(s, o, d, t0, t1)) return;
     if ((t0 > ray->tnear && t0 < ray->tfar) || (t1 > ray->tnear && t1 < ray->tfar)) ray->tfar = -INFINITY;
 }
 
@@ -312,20 +325,66 @@ float Scene::rayEpsilon(const Vec3& p) const {
     return rayEpsilon_ + 4e-7f * m;
 }
 
-float Scene::rayEpsilon(const Vec3& p, const Vec3& n, const Vec3& dir) const {
-    const float e = rayEpsilon(p);
-    if (glm::dot(n, n) == 0.f) return e;
-    return e / std::max(std::abs(glm::dot(n, dir)), 1e-5f);
+float Scene::surfaceTolerance(const Vec3& p) const {
+    float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
+    return 0.1f * rayEpsilon_ + 4e-7f * m;
+}
+
+// A ray at angle theta to the surface meets it again up to surfaceTolerance / sin(theta) away:
+// beyond tMin = rayEpsilon when |cos(n, dir)| < surfaceTolerance / rayEpsilon (about 0.1).
+bool Scene::grazing(const Vec3& p, const Vec3& n, const Vec3& dir) const {
+    return glm::dot(n, n) > 0.f && std::abs(glm::dot(n, dir)) * rayEpsilon(p) < surfaceTolerance(p);
+}
+
+// Is `h` on p's own tangent plane: a surface parallel to p's, through p? Then it is p's
+// surface met again (p is off it by rounding), not another one.
+bool Scene::onOwnPlane(const Hit& h, const Vec3& p, const Vec3& n) const {
+    return std::abs(glm::dot(h.ng, n)) > 0.9999f && std::abs(glm::dot(h.p - p, n)) <= surfaceTolerance(p);
+}
+
+// Spheres know their own origins (sphereRoots): the tangent-plane rule is for triangles.
+bool Scene::onOwnTriangles(const Hit& h, const Vec3& p, const Vec3& n) const {
+    return embree_->geomKind[size_t(h.geomId)] == 0 && onOwnPlane(h, p, n);
+}
+
+bool Scene::intersect(const Vec3& o, const Vec3& n, const Vec3& d, float tMin, float tMax, Hit& hit) const {
+    if (!grazing(o, n, d)) return intersect(o, d, tMin, tMax, hit);
+    for (int skip = 0; skip < 8; ++skip) {
+        if (!intersect(o, d, tMin, tMax, hit)) return false;
+        if (!onOwnTriangles(hit, o, n)) return true;
+        tMin = std::nextafter(hit.t, INFINITY);
+    }
+    return false;
+}
+
+bool Scene::segmentClear(const Vec3& a, const Vec3& na, const Vec3& dir, float t0, float t1, const Vec3& b,
+                         const Vec3& nb) const {
+    const bool grazingA = grazing(a, na, dir), grazingB = grazing(b, nb, -dir);
+    if (!grazingA && !grazingB) return !occluded(a, dir, t0, t1);
+    for (int skip = 0; skip < 8; ++skip) {
+        Hit h;
+        if (!intersect(a, dir, t0, t1, h)) return true;
+        if (grazingA && onOwnTriangles(h, a, na)) {
+            t0 = std::nextafter(h.t, INFINITY);  // a's own surface: look further
+            continue;
+        }
+        // The nearest hit is b's own surface: nothing stands in front of it.
+        return grazingB && std::isfinite(t1) && onOwnPlane(h, b, nb);
+    }
+    return true;
 }
 
 bool Scene::visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const {
     Vec3 d = b - a;
     float len = glm::length(d);
     if (!(len > 0.f)) return true;
-    const Vec3 dir = d / len;
-    float ea = rayEpsilon(a, na, dir), eb = rayEpsilon(b, nb, dir);
+    float ea = rayEpsilon(a), eb = rayEpsilon(b);
     if (len <= ea + eb) return true;
-    return !occluded(a, dir, ea, len - eb);
+    return segmentClear(a, na, d / len, ea, len - eb, b, nb);
+}
+
+bool Scene::unoccluded(const Vec3& p, const Vec3& n, const Vec3& dir) const {
+    return segmentClear(p, n, dir, rayEpsilon(p), INFINITY, p, Vec3(0.f));
 }
 
 bool Scene::visible(const Vec3& a, const Vec3& b) const {

@@ -67,19 +67,23 @@ public:
     // Rays start exactly at a vertex and ignore hits closer than tMin (rayEpsilon),
     // so that a ray's direction is exactly the direction between its two vertices.
     bool intersect(const Vec3& origin, const Vec3& dir, float tMin, float tMax, Hit& hit) const;
+    // The same for a ray leaving a surface vertex with geometric normal n (0: not on a surface).
+    // The vertex is off its surface by float rounding (up to about 1e-6 R + 4e-7 |p|), so a
+    // ray leaving it at a grazing angle can meet that surface again beyond tMin: hits on the
+    // vertex's own tangent plane (a surface parallel to it, through it) are skipped then.
+    bool intersect(const Vec3& origin, const Vec3& n, const Vec3& dir, float tMin, float tMax, Hit& hit) const;
     bool occluded(const Vec3& origin, const Vec3& dir, float tMin, float tMax) const;
     // Visibility of the segment between two vertices.
     bool visible(const Vec3& a, const Vec3& b) const;
     // The same for vertices on surfaces with geometric normals na, nb (zero for points:
-    // the camera, a point light), with the grazing-aware epsilons below.
+    // the camera, a point light), with the rule of intersect() above at both ends (no
+    // shadow acne under grazing light); any other surface still blocks the segment.
     bool visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const;
+    // The ray from the surface point p (normal n) in the unit direction dir to infinity is
+    // free (infinite lights), with the same rule at p.
+    bool unoccluded(const Vec3& p, const Vec3& n, const Vec3& dir) const;
     // Self-intersection distance at p: relative to the scene size and to |p|.
     float rayEpsilon(const Vec3& p) const;
-    // For a ray leaving a surface point p (geometric normal n) in the unit direction dir:
-    // p is off its surface by up to about rayEpsilon(p), so a ray at angle theta to the
-    // surface can meet it again up to rayEpsilon(p) / sin(theta) away: the epsilon grows
-    // as 1 / |cos(n, dir)| (up to 1e5 x; n = 0: no growth).
-    float rayEpsilon(const Vec3& p, const Vec3& n, const Vec3& dir) const;
 
     const BoundingSphere& bounds() const { return bounds_; }
     int environmentLight() const { return environment_; }
@@ -90,6 +94,11 @@ public:
     size_t triangleCount() const;
 
 private:
+    bool segmentClear(const Vec3& a, const Vec3& na, const Vec3& dir, float t0, float t1, const Vec3& b, const Vec3& nb) const;
+    float surfaceTolerance(const Vec3& p) const;  // how far a rounded vertex can be off its surface
+    bool grazing(const Vec3& p, const Vec3& n, const Vec3& dir) const;  // its own surface may lie beyond tMin
+    bool onOwnPlane(const Hit& h, const Vec3& p, const Vec3& n) const;
+    bool onOwnTriangles(const Hit& h, const Vec3& p, const Vec3& n) const;
     struct Embree;
     std::unique_ptr<Embree> embree_;
     BoundingSphere bounds_;

@@ -71,9 +71,10 @@ TEST(Furnace, EveryTechniqueEstimatesItsPathLength) {
         test::MeanSe m = test::meanSe(perIteration[slot]);
         EXPECT_NEAR(m.mean, expected, 3 * m.se + 1e-5 * expected) << techniqueName(st2) << " se " << m.se;
         if (st2.t >= 2) {
-            // Zero variance: each sample is exactly Le rho^(k-1), up to float rounding.
-            EXPECT_NEAR(lo[slot], expected, 2e-4 * expected) << techniqueName(st2);
-            EXPECT_NEAR(hi[slot], expected, 2e-4 * expected) << techniqueName(st2);
+            // Zero variance: each sample is exactly Le rho^(k-1), up to float rounding (a connection
+            // between vertices 2e-3 apart has cosines ~1e-3 whose float normals make G good to ~3e-4).
+            EXPECT_NEAR(lo[slot], expected, 5e-4 * expected) << techniqueName(st2);
+            EXPECT_NEAR(hi[slot], expected, 5e-4 * expected) << techniqueName(st2);
             EXPECT_LT(m.se, 1e-3 * expected) << techniqueName(st2);  // only rare grazing samples that fail
             ++zeroVariance;
         }

@@ -5,8 +5,10 @@
 // renderer makes them), off the plane by float rounding; a fixed tMin lets
 // the ray meet the plane again (shadow acne: the stress case rendered at
 // 0.2 to 0.6 of the closed form). Scene::visible with the vertices' normals
-// grows the epsilon as 1 / |cos| (scene.h) and must see the light from every
-// receiver, while a wall 1e-3 in front of the receivers must still block it.
+// skips hits on a grazing end's own tangent plane (scene.h) and must see
+// the light from every receiver, while a wall 1e-2 high, 0.1 to 1.3 in front
+// of the receivers, must still block it (a grazing-aware tMin of
+// epsilon / sin would let light leak under it).
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include "renderer/rng.h"
@@ -65,10 +67,10 @@ TEST(StressGrazing, GrazingShadowRaysSeeTheLight) {
     forEachReceiver(sc, 4000, [&](const Hit& h) {
         ++n;
         if (!sc.visible(h.p, h.ng, light, Vec3(0.f))) ++blocked;
-        if (!sc.visible(h.p, light)) ++blockedFixedEpsilon;  // the fixed epsilon, for the record
+        if (!sc.visible(h.p, light)) ++blockedFixedEpsilon;  // without the normals, for the record
     });
     EXPECT_EQ(blocked, 0) << "of " << n << " receivers";
-    std::printf("receivers %d: shadow acne with the grazing-aware epsilon %d, with a fixed epsilon %d\n", n, blocked,
+    std::printf("receivers %d: in shadow with the normals %d, without them (fixed epsilon) %d\n", n, blocked,
                 blockedFixedEpsilon);
 }
 
@@ -84,12 +86,16 @@ TEST(StressGrazing, AWallStillBlocksGrazingShadowRays) {
     EXPECT_EQ(seen, 0) << "light leaks under a wall 1e-2 high, 0.1 to 1.3 in front of the receivers";
 }
 
-TEST(StressGrazing, EpsilonGrowsAsOneOverCosine) {
-    Scene sc = planeScene(false);
-    const Vec3 p = placed(1, 0, 0), n = Vec3(kTilt * glm::dvec3(0, 0, 1));
-    const float e = sc.rayEpsilon(p);
-    const Vec3 up = n, grazing = glm::normalize(Vec3(kTilt * glm::dvec3(1, 0, 1e-4)));
-    EXPECT_FLOAT_EQ(sc.rayEpsilon(p, n, up), e);
-    EXPECT_NEAR(sc.rayEpsilon(p, n, grazing) / e, 1e4, 1e4 * 1e-3);
-    EXPECT_FLOAT_EQ(sc.rayEpsilon(p, Vec3(0.f), grazing), e);  // a point (camera, point light): no growth
+TEST(StressGrazing, GrazingRaysToInfinity) {
+    // A directional light (sun) 1e-4 rad above the horizon: free over the open plane, blocked by the wall.
+    const Vec3 toSun = glm::normalize(Vec3(kTilt * glm::dvec3(-1, 0, 1e-4)));
+    for (bool wall : {false, true}) {
+        Scene sc = planeScene(wall);
+        int free = 0, n = 0;
+        forEachReceiver(sc, 2000, [&](const Hit& h) {
+            ++n;
+            if (sc.unoccluded(h.p, h.ng, toSun)) ++free;
+        });
+        EXPECT_EQ(free, wall ? 0 : n) << (wall ? "with" : "without") << " the wall";
+    }
 }
