@@ -82,6 +82,28 @@ void misUpdate(const MisConfig& mis, PathVertex& v, const PathVertex& prev, floa
     }
 }
 
+// s = 0: the eye subpath z0 .. zk found a light at x0 = zk by itself. The full
+// path's densities come from the eye vertices, except x0's and x1's light-side
+// ones: pL0 (emission position) and pL1 (emission direction towards x1, as a
+// density of x1). A pinhole cannot be hit from the light side.
+void fillEyeHitDensities(PathDensities& d, const std::vector<PathVertex>& eye, int k, double pL0, double pL1,
+                         double pDirect0, bool pinhole, double lightPaths) {
+    d.pL.resize(k + 1);
+    d.pE.resize(k + 1);
+    d.delta.resize(k + 1);
+    for (int j = 0; j <= k; ++j) {
+        const PathVertex& z = eye[k - j];
+        d.pE[j] = z.pdfFwd;
+        d.pL[j] = z.pdfRev;
+        d.delta[j] = z.delta;
+    }
+    d.delta[0] = 0;
+    d.pL[0] = pL0;
+    d.pL[1] = (eye[k - 1].kind == VertexKind::Camera && pinhole) ? 0.0 : pL1;
+    d.pDirect0 = pDirect0;
+    d.lightPaths = lightPaths;
+}
+
 bool finiteRgb(const Rgb& c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); }
 
 }  // namespace
@@ -369,24 +391,10 @@ void BidirectionalIntegrator::traceEye(CounterRng& rng, int px, int py, Scratch&
                     c.wRecursive = 1.0 / (1.0 + mis_.mis(pDirect) * v.dVCM + far * mis_.mis(pEmit) * v.dVC);
                 }
                 if (!recursive_ || rec || k < 2) {
-                    PathDensities& d = c.dens;
-                    d.pL.resize(k + 1);
-                    d.pE.resize(k + 1);
-                    d.delta.resize(k + 1);
-                    for (int j = 0; j <= k; ++j) {
-                        const PathVertex& z = sc.eye[k - j];
-                        d.pE[j] = z.pdfFwd;
-                        d.pL[j] = z.pdfRev;
-                        d.delta[j] = z.delta;
-                    }
-                    d.delta[0] = 0;
-                    d.pL[0] = double(pick) * q.emissionPosPdf;
-                    const PathVertex& x1 = sc.eye[k - 1];
-                    d.pL[1] = (x1.kind == VertexKind::Camera && camera_.isPinhole())
-                                  ? 0.0
-                                  : double(q.emissionPdfW / q.emissionPosPdf) * std::abs(glm::dot(x1.n, dir));
-                    d.pDirect0 = pDirect;
-                    d.lightPaths = lightPaths_;
+                    const PathVertex& x1 = sc.eye[k - 1];  // x0 is at infinity: no distance
+                    fillEyeHitDensities(c.dens, sc.eye, k, double(pick) * q.emissionPosPdf,
+                                        double(q.emissionPdfW / q.emissionPosPdf) * std::abs(glm::dot(x1.n, dir)),
+                                        pDirect, camera_.isPinhole(), lightPaths_);
                     c.haveDens = true;
                 }
                 if (rec) {
@@ -436,24 +444,9 @@ void BidirectionalIntegrator::traceEye(CounterRng& rng, int px, int py, Scratch&
                     c.wRecursive = 1.0 / (1.0 + mis_.mis(pDirect) * v.dVCM + far * mis_.mis(pEmit) * v.dVC);
                 }
                 if (!recursive_ || rec || k < 2) {
-                    PathDensities& d = c.dens;
-                    d.pL.resize(k + 1);
-                    d.pE.resize(k + 1);
-                    d.delta.resize(k + 1);
-                    for (int j = 0; j <= k; ++j) {
-                        const PathVertex& z = sc.eye[k - j];
-                        d.pE[j] = z.pdfFwd;
-                        d.pL[j] = z.pdfRev;
-                        d.delta[j] = z.delta;
-                    }
-                    d.delta[0] = 0;
-                    d.pL[0] = double(pick) * q.emissionPosPdf;
-                    const PathVertex& x1 = sc.eye[k - 1];
-                    d.pL[1] = (x1.kind == VertexKind::Camera && camera_.isPinhole())
-                                  ? 0.0
-                                  : double(toArea(q.emissionPdfW / q.emissionPosPdf, hit.p, x1));
-                    d.pDirect0 = pDirect;
-                    d.lightPaths = lightPaths_;
+                    fillEyeHitDensities(c.dens, sc.eye, k, double(pick) * q.emissionPosPdf,
+                                        double(toArea(q.emissionPdfW / q.emissionPosPdf, hit.p, sc.eye[k - 1])),
+                                        pDirect, camera_.isPinhole(), lightPaths_);
                     c.haveDens = true;
                 }
                 if (rec) {
