@@ -35,30 +35,9 @@ namespace pl::app {
 namespace {
 
 ReferenceImages loadReferenceFor(const ConvergeOptions& co, const Scene& scene, int K) {
-    ReferenceImages ref;
-    if (co.reference.empty()) {
-        std::optional<AnalyticReference> a = AnalyticReference::detect(scene);
-        if (!a)
-            throw std::invalid_argument("--reference: " + co.render.scene +
-                                        " has no closed form; make a reference with 'pathlab reference' and pass it");
-        ref.image = a->image(K);
-        if (co.perTechnique)
-            for (int k = 1; k <= K; ++k) ref.lengths.push_back(a->lengthImage(k));
-        ref.source = "analytic: " + a->description();
-        ref.maxLength = K;
-        return ref;
-    }
-    ref = readReference(co.reference, co.perTechnique);
-    if (ref.image.width != scene.camera.width() || ref.image.height != scene.camera.height())
-        throw std::invalid_argument(co.reference + ": the reference is " + std::to_string(ref.image.width) + "x" +
-                                    std::to_string(ref.image.height) + " but the render is " +
-                                    std::to_string(scene.camera.width()) + "x" + std::to_string(scene.camera.height()) +
-                                    " (use --size)");
-    if (ref.maxLength > 0 && ref.maxLength != K)
-        std::fprintf(stderr, "pathlab: warning: %s was made with --max-length %d, the runs use %d: the curves flatten at the difference\n",
-                     co.reference.c_str(), ref.maxLength, K);
-    if (co.perTechnique && int(ref.lengths.size()) < K)
-        throw std::invalid_argument(co.reference + ": no per-length images for --per-technique (make it with 'pathlab reference --per-length')");
+    std::string warning;
+    ReferenceImages ref = pl::loadReferenceFor(co.reference, scene, co.render.scene, K, co.perTechnique, &warning);
+    if (!warning.empty()) std::fprintf(stderr, "pathlab: warning: %s\n", warning.c_str());
     return ref;
 }
 

@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include "renderer/reference_file.h"
 #include "scenes/scene_library.h"
+#include "viz/error_plot.h"
 #include "viz/inspector_table.h"
 #include "viz/legend.h"
 
@@ -15,12 +17,13 @@ const char* panelName(Panel p) {
     case Panel::Scene: return "scene";
     case Panel::Grid: return "grid";
     case Panel::Inspector: return "inspector";
+    case Panel::Error: return "error";
     }
     return "?";
 }
 
 bool parsePanel(const std::string& name, Panel& out) {
-    for (Panel p : {Panel::Render, Panel::Scene, Panel::Grid, Panel::Inspector})
+    for (Panel p : {Panel::Render, Panel::Scene, Panel::Grid, Panel::Inspector, Panel::Error})
         if (name == panelName(p)) {
             out = p;
             return true;
@@ -84,6 +87,10 @@ bool GuiApp::loadScene(const std::string& name, int width, int height) {
         auto scene = readScene(name, width, height, camera);
         st_.camera = camera;
         session_->setScene(scene, st_.settings);
+        if (!st_.reference.empty()) {  // a reference belongs to its scene
+            session_->setReference(nullptr);
+            st_.reference.clear();
+        }
         scene_ = scene;
         st_.scene = name;
         st_.width = width;
@@ -116,9 +123,17 @@ std::string GuiApp::applyState(const GuiState& s) {
             return e.what();
         }
     }
+    std::shared_ptr<const ReferenceImages> reference;
+    try {
+        reference = makeReference(s.reference, *scene, s.scene, s.settings.maxLength);
+    } catch (const std::exception& e) {
+        return std::string("reference: ") + e.what();
+    }
     st_ = s;
     scene_ = scene;
     session_->setScene(scene_, st_.settings);
+    session_->setReference(reference);
+    referenceField_ = st_.reference;
     session_->setTarget(st_.targetSpp, st_.targetSeconds);
     session_->setPaused(st_.paused);
     sceneView_.setScene(scene_);
@@ -170,6 +185,8 @@ std::string GuiApp::saveStateFile(const std::string& path) {
 
 void GuiApp::applySettings(const RenderSettings& s) {
     try {
+        if (st_.reference == "analytic" && s.maxLength != st_.settings.maxLength)  // the closed form depends on K
+            session_->setReference(makeReference("analytic", *scene_, st_.scene, s.maxLength));
         session_->setSettings(s);
         st_.settings = s;
         techniquesField_ = s.techniques;
@@ -177,6 +194,31 @@ void GuiApp::applySettings(const RenderSettings& s) {
         recordSample_ = ~0ull;
     } catch (const std::exception& e) {
         status(std::string("settings rejected: ") + e.what(), true);
+    }
+}
+
+std::shared_ptr<const ReferenceImages> GuiApp::makeReference(const std::string& spec, const Scene& scene,
+                                                             const std::string& sceneName, int maxLength) {
+    if (spec.empty()) return nullptr;
+    std::string warning;
+    auto ref = std::make_shared<const ReferenceImages>(loadReferenceFor(spec, scene, sceneName, maxLength, false, &warning));
+    if (!warning.empty()) status("warning: " + warning, true);
+    return ref;
+}
+
+std::string GuiApp::loadReference(const std::string& spec) {
+    try {
+        auto ref = makeReference(spec, *scene_, st_.scene, st_.settings.maxLength);
+        session_->setReference(ref);
+        if (ref && (st_.reference.empty() || !st_.layout.count("Error vs time") || !st_.layout["Error vs time"].open))
+            placeErrorWindow_ = true;
+        st_.reference = spec;
+        referenceField_ = spec;
+        if (!statusError_ || !ref) status(ref ? "reference: " + ref->source : "no reference");
+        return "";
+    } catch (const std::exception& e) {
+        status(std::string(e.what()) + " (reference kept)", true);
+        return e.what();
     }
 }
 
@@ -379,6 +421,15 @@ viz::Rgba8Image GuiApp::drawPanel(Panel p, int width, int height) {
         c.end();
         return exportFb_.read();
     }
+    case Panel::Error: {
+        int w = width > 0 ? width : 960, h = height > 0 ? height : 600;
+        exportFb_.resize(w, h);
+        exportFb_.bind();
+        c.begin(w, h);
+        drawErrorPlotInto(c, {0, 0, float(w), float(h)}, 1);
+        c.end();
+        return exportFb_.read();
+    }
     case Panel::Inspector: {
         // The 3D view with the path on the left, the steps on the right, the tables below.
         const int viewW = 900, viewH = 640, scale = 2;
@@ -451,6 +502,20 @@ viz::Rgba8Image GuiApp::drawPanel(Panel p, int width, int height) {
     }
     }
     return {};
+}
+
+// The live error plot, or why there is none.
+void GuiApp::drawErrorPlotInto(viz::Canvas& c, const viz::Rect& area, int textScale) {
+    const SessionSnapshot& s = *snap_;
+    if (!s.reference) {
+        c.rect(area, viz::Colour(0.10f, 0.10f, 0.11f, 1.f));
+        c.text(area.x0 + 10.f, area.y0 + 10.f, "no reference loaded (--reference analytic | REF.exr)", textScale,
+               viz::Colour(0.92f, 0.92f, 0.92f, 1.f));
+        return;
+    }
+    const std::vector<ErrorCurve> none;
+    viz::LogLogPlot plot = viz::liveErrorPlot(s.errorHistory ? *s.errorHistory : none, s.errorCurve, s.reference->relMseFloor);
+    viz::drawLogLogPlot(c, area, plot, textScale);
 }
 
 void GuiApp::exportPanel(Panel p) {

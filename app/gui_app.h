@@ -20,8 +20,8 @@
 
 namespace pl::app {
 
-enum class Panel { Render, Scene, Grid, Inspector };
-const char* panelName(Panel p);  // "render", "scene", "grid", "inspector"
+enum class Panel { Render, Scene, Grid, Inspector, Error };
+const char* panelName(Panel p);  // "render", "scene", "grid", "inspector", "error"
 bool parsePanel(const std::string& name, Panel& out);
 
 class GuiApp {
@@ -40,6 +40,9 @@ public:
     GuiState state() const;
     std::string loadStateFile(const std::string& path);  // "" or the error (state kept)
     std::string saveStateFile(const std::string& path);
+    // Error against time: "analytic" (the scene's closed form), a REF.exr, or
+    // "" (none). Returns "" or the error (the previous reference kept).
+    std::string loadReference(const std::string& spec);
 
     RenderSession& session() { return *session_; }
     const Scene& scene() const { return *scene_; }
@@ -68,6 +71,7 @@ private:
     void statsWindow();
     void helpWindow();
     void largeTechniqueWindow();
+    void errorWindow();
     void shortcuts();
 
     // Commands
@@ -84,6 +88,10 @@ private:
     void drawGridInto(viz::Canvas& c);
     void drawSceneInto(viz::Canvas& c, const viz::Rect& area, int fbHeight, bool labels);
     void requestTechniqueImages();
+    void drawErrorPlotInto(viz::Canvas& c, const viz::Rect& area, int textScale);
+    // The reference for the current scene and K (throws); "" = none.
+    std::shared_ptr<const ReferenceImages> makeReference(const std::string& spec, const Scene& scene, const std::string& sceneName,
+                                                         int maxLength);
     TechniquePlan uiPlan() const;  // the techniques as currently set (before the render restarts)
 
     GuiState st_;
@@ -96,14 +104,14 @@ private:
     bool toneMapDirty_ = true;
     uint64_t displayVersion_ = 0;  // +1 whenever a displayed image is uploaded again
     // What each window's framebuffer shows; redrawn only when this changes (software GL is slow).
-    std::string renderKey_, sceneKey_, gridKey_, largeKey_;
+    std::string renderKey_, sceneKey_, gridKey_, largeKey_, errorKey_;
 
     viz::OrbitCamera orbit_;
     std::unique_ptr<viz::Canvas> canvas_;
     viz::RenderView renderView_, largeView_;
     viz::SceneView sceneView_;
     viz::TechniqueGrid grid_;
-    viz::Framebuffer renderFb_, sceneFb_, gridFb_, largeFb_, exportFb_;
+    viz::Framebuffer renderFb_, sceneFb_, gridFb_, largeFb_, errorFb_, exportFb_;
     viz::ProjectedPath projected_;
     viz::GridLayout gridLayout_;
 
@@ -118,7 +126,8 @@ private:
 
     // UI bits
     std::string sceneField_, stateField_ = "pathlab-state.json", exportDir_ = "pathlab-output";
-    std::string techniquesField_;
+    std::string techniquesField_, referenceField_;
+    bool placeErrorWindow_ = false;  // a reference was just loaded: make room for its plot
     int thumbnailSize_ = 64;
     int maxLengthField_ = 10;  // the slider's value while it is dragged
     bool showHelp_ = false, showStats_ = true, quit_ = false;

@@ -20,7 +20,7 @@ struct GuiOptions {
 
 struct ScreenshotOptions {
     GuiState state;
-    std::string panel = "window";  // render | scene | grid | inspector | window
+    std::string panel = "window";  // render | scene | grid | inspector | error | window
     int spp = 4;
     int threads = 0;
     int width = 0, height = 0;     // window / scene panel size (0: default)

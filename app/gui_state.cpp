@@ -80,6 +80,7 @@ json stateToJson(const GuiState& s) {
     j["version"] = 1;
     j["scene"] = s.scene;
     if (!s.camera.empty()) j["camera"] = s.camera;
+    if (!s.reference.empty()) j["reference"] = s.reference;
     if (s.width > 0) j["size"] = json::array({s.width, s.height});
     const RenderSettings& r = s.settings;
     j["render"] = {{"algorithm", algorithmName(r.algorithm)}, {"heuristic", heuristicName(r.heuristic)},
@@ -114,6 +115,7 @@ GuiState stateFromJson(const json& j) {
     s.scene = top.string("scene", s.scene);
     if (s.scene.empty()) top.fail("scene", "empty");
     s.camera = top.string("camera", "");
+    s.reference = top.string("reference", "");
     if (top.has("size")) {
         const json& v = j.at("size");
         if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer() ||

@@ -25,6 +25,7 @@ struct GuiState {
     std::string scene = "cornell-smallvcm";
     std::string camera;         // glTF scenes: the camera (or its node) to render from; empty: the first
     int width = 0, height = 0;  // 0: the scene's own resolution
+    std::string reference;      // error against time: "analytic" (the closed form) or a REF.exr; empty: none
     RenderSettings settings;
     int targetSpp = 0;          // 0: no limit
     double targetSeconds = 0;   // 0: no limit

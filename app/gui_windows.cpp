@@ -72,11 +72,13 @@ void GuiApp::frame() {
     sceneWindow();
     gridWindow();
     inspectorWindow();
+    errorWindow();
     largeTechniqueWindow();
     helpWindow();
     shortcuts();
     hovered_ = nextHovered_;
     applyLayout_ = false;
+    placeErrorWindow_ = false;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -196,6 +198,19 @@ void GuiApp::controlsWindow() {
     if (ImGui::Button("1:1")) st_.viewport.zoom = 1.f;
 
     ImGui::Separator();
+    ImGui::TextUnformatted("Reference (error against time)");
+    ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 3.5f);
+    ImGui::InputText("##reference", &referenceField_);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("REF.exr from 'pathlab reference', or 'analytic' for the closed form");
+    ImGui::SameLine();
+    if (ImGui::Button("load##ref")) loadReference(referenceField_);
+    if (ImGui::SmallButton("closed form")) loadReference("analytic");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("none")) loadReference("");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("clear earlier curves")) session_->clearErrorHistory();
+
+    ImGui::Separator();
     ImGui::TextUnformatted("State and export");
     ImGui::InputText("state file", &stateField_);
     if (ImGui::Button("save (Ctrl+S)")) saveStateFile(stateField_);
@@ -203,7 +218,7 @@ void GuiApp::controlsWindow() {
     if (ImGui::Button("load (Ctrl+O)")) loadStateFile(stateField_);
     ImGui::InputText("export dir", &exportDir_);
     ImGui::TextUnformatted("export PNG:");
-    for (Panel p : {Panel::Render, Panel::Scene, Panel::Grid, Panel::Inspector}) {
+    for (Panel p : {Panel::Render, Panel::Scene, Panel::Grid, Panel::Inspector, Panel::Error}) {
         ImGui::SameLine();
         if (ImGui::SmallButton(panelName(p))) exportPanel(p);
     }
@@ -318,7 +333,9 @@ void GuiApp::renderWindow() {
 }
 
 void GuiApp::sceneWindow() {
-    if (!beginPanel(st_, applyLayout_, "Scene", {0.56f, 0.f}, {0.44f, 0.6f}, nullptr,
+    const bool withPlot = !st_.reference.empty();
+    if (placeErrorWindow_) st_.layout.erase("Scene");
+    if (!beginPanel(st_, applyLayout_ || placeErrorWindow_, "Scene", {0.56f, 0.f}, {0.44f, withPlot ? 0.32f : 0.6f}, nullptr,
                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
         ImGui::End();
         return;
@@ -460,6 +477,46 @@ void GuiApp::gridWindow() {
             }
         }
     }
+    ImGui::End();
+}
+
+// Error against time while a reference is loaded: the running configuration's
+// curve and the earlier ones (the session measures them on the images it shows).
+void GuiApp::errorWindow() {
+    if (st_.reference.empty()) return;
+    if (placeErrorWindow_) st_.layout.erase("Error vs time");
+    bool open = true;
+    if (!beginPanel(st_, applyLayout_ || placeErrorWindow_, "Error vs time", {0.56f, 0.32f}, {0.44f, 0.28f}, &open,
+                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+        ImGui::End();
+        if (!open) loadReference("");
+        return;
+    }
+    const SessionSnapshot& s = *snap_;
+    if (s.reference) ImGui::TextColored(kDimColour, "reference: %s", s.reference->source.c_str());
+    if (!s.referenceNote.empty()) ImGui::TextColored(kWarnColour, "%s", s.referenceNote.c_str());
+    if (!s.errorCurve.points.empty()) {
+        const ErrorPoint& p = s.errorCurve.points.back();
+        ImGui::Text("%llu spp, %.2f s: relMSE %.4g  RMSE %.4g  MAPE %.4g  efficiency 1/(relMSE t) %.4g",
+                    (unsigned long long)p.spp, p.seconds, p.error.relMse, p.error.rmse, p.error.mape, p.efficiency());
+    }
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    int w = std::max(16, int(avail.x)), h = std::max(16, int(avail.y));
+    const size_t earlier = s.errorHistory ? s.errorHistory->size() : 0;
+    std::string k = key("%p %llu %zu %zu %d %d", (const void*)s.reference.get(), (unsigned long long)s.errorCurve.generation,
+                        s.errorCurve.points.size(), earlier, w, h);
+    if (k != errorKey_) {
+        errorFb_.resize(w, h);
+        errorFb_.bind();
+        canvas_->begin(w, h);
+        drawErrorPlotInto(*canvas_, {0, 0, float(w), float(h)}, 1);
+        canvas_->end();
+        errorKey_ = k;
+    }
+    framebufferImage(errorFb_);
+    if (ImGui::IsItemHovered() && s.errorHistory)
+        ImGui::SetTooltip("%zu earlier configuration(s) kept (at most %zu); 'clear earlier curves' in Controls", earlier,
+                          RenderSession::kErrorHistory);
     ImGui::End();
 }
 

@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
 
 #ifdef PATHLAB_HAVE_GUI
     // The GUI: `pathlab gui` (also `pathlab` alone) and its headless panels, `pathlab screenshot`.
-    std::string stateFile, shotPixel, panelSize, display, gridKind;
+    std::string stateFile, shotPixel, panelSize, display, gridKind, referenceSpec;
     app::GuiOptions guiOpt;
     app::ScreenshotOptions shotOpt;
     uint64_t shotSample = 0;
@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
     CLI::App* gui = cli.add_subcommand("gui", "open the window: progressive render, technique grid, path inspector");
     addCommon(gui);
     gui->add_option("--state", stateFile, "state JSON file (saved from the GUI) to start from");
+    gui->add_option("--reference", referenceSpec, "REF.exr (pathlab reference) or 'analytic': live error-against-time plot");
     gui->add_option("--threads", o.threads, "render threads (0 = all cores)")->check(CLI::Range(0, 1024));
     gui->add_option("--frames", guiOpt.frames, "quit after N frames (tests)")->check(CLI::Range(1, 1 << 30));
     gui->add_option("--screenshot", guiOpt.screenshot, "with --frames: write the last frame as PNG");
@@ -115,8 +116,9 @@ int main(int argc, char** argv) {
     CLI::App* shot = cli.add_subcommand("screenshot", "draw a GUI panel headless (EGL) after rendering --spp samples");
     addCommon(shot);
     shot->add_option("--state", stateFile, "state JSON file (saved from the GUI)");
-    shot->add_option("--panel", shotOpt.panel, "render | scene | grid | inspector | window")
-        ->check(CLI::IsMember({"render", "scene", "grid", "inspector", "window"}))->capture_default_str();
+    shot->add_option("--reference", referenceSpec, "REF.exr or 'analytic': the error panel's reference");
+    shot->add_option("--panel", shotOpt.panel, "render | scene | grid | inspector | error | window")
+        ->check(CLI::IsMember({"render", "scene", "grid", "inspector", "error", "window"}))->capture_default_str();
     shot->add_option("--pixel", shotPixel, "X,Y: the inspected pixel");
     shot->add_option("--sample", shotSample, "the inspected sample index");
     shot->add_option("--step", shotStep, "inspector: show the path up to this step (-1 = all)")->check(CLI::Range(-1, 1 << 20));
@@ -142,6 +144,7 @@ int main(int argc, char** argv) {
         auto given = [&](const char* name) { return sub->get_option(name)->count() > 0; };
         if (given("--scene")) st.scene = o.scene;
         if (given("--camera")) st.camera = o.camera;
+        if (given("--reference")) st.reference = referenceSpec;
         if (given("--algo")) st.settings.algorithm = o.settings.algorithm;
         if (given("--mis")) st.settings.heuristic = o.settings.heuristic;
         if (given("--max-length")) st.settings.maxLength = o.settings.maxLength;

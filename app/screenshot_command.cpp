@@ -46,7 +46,7 @@ int screenshotCommand(const ScreenshotOptions& o) {
     Panel panel = Panel::Render;
     const bool window = o.panel == "window";
     if (!window && !parsePanel(o.panel, panel))
-        throw std::invalid_argument("--panel: unknown panel '" + o.panel + "' (use render, scene, grid, inspector, window)");
+        throw std::invalid_argument("--panel: unknown panel '" + o.panel + "' (use render, scene, grid, inspector, error, window)");
     if (o.out.size() < 4 || o.out.substr(o.out.size() - 4) != ".png")
         throw std::invalid_argument("--out: '" + o.out + "' must be a .png file");
     {  // fail before rendering, not after

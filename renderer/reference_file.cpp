@@ -1,4 +1,5 @@
 #include "reference_file.h"
+#include "analytic_reference.h"
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -57,6 +58,34 @@ ReferenceImages readReference(const std::string& exrPath, bool withLengths) {
             ref.lengths.push_back(std::move(img));
         }
     }
+    return ref;
+}
+
+ReferenceImages loadReferenceFor(const std::string& spec, const Scene& scene, const std::string& sceneName, int K,
+                                 bool withLengths, std::string* warning) {
+    ReferenceImages ref;
+    if (spec.empty() || spec == "analytic") {
+        std::optional<AnalyticReference> a = AnalyticReference::detect(scene);
+        if (!a)
+            throw std::invalid_argument(sceneName + " has no closed form; make a reference with 'pathlab reference' and pass its file");
+        ref.image = a->image(K);
+        if (withLengths)
+            for (int k = 1; k <= K; ++k) ref.lengths.push_back(a->lengthImage(k));
+        ref.source = "analytic: " + a->description();
+        ref.maxLength = K;
+        return ref;
+    }
+    ref = readReference(spec, withLengths);
+    if (ref.image.width != scene.camera.width() || ref.image.height != scene.camera.height())
+        throw std::invalid_argument(spec + ": the reference is " + std::to_string(ref.image.width) + "x" +
+                                    std::to_string(ref.image.height) + " but the render of " + sceneName + " is " +
+                                    std::to_string(scene.camera.width()) + "x" + std::to_string(scene.camera.height()) +
+                                    " (use --size)");
+    if (warning && ref.maxLength > 0 && ref.maxLength != K)
+        *warning = spec + " was made with --max-length " + std::to_string(ref.maxLength) + ", the render uses " +
+                   std::to_string(K) + ": the error levels off at the difference";
+    if (withLengths && int(ref.lengths.size()) < K)
+        throw std::invalid_argument(spec + ": no per-length images for --per-technique (make it with 'pathlab reference --per-length')");
     return ref;
 }
 

@@ -21,4 +21,12 @@ void writeReference(const std::string& exrPath, const ReferenceImages& ref, nloh
 // and (withLengths) the per-length images it lists. Throws std::runtime_error.
 ReferenceImages readReference(const std::string& exrPath, bool withLengths);
 
+// The reference for `scene` rendered with lengths 1 .. K: "" or "analytic"
+// gives the scene's closed form (analytic_reference.h), anything else is a
+// file (readReference) that must have the scene's image size. `warning`
+// (optional) receives a caveat, e.g. a file made with another max length.
+// Throws std::invalid_argument / std::runtime_error with a one-line message.
+ReferenceImages loadReferenceFor(const std::string& spec, const Scene& scene, const std::string& sceneName, int K,
+                                 bool withLengths, std::string* warning = nullptr);
+
 }  // namespace pl

@@ -116,6 +116,31 @@ void RenderSession::requestTechniqueImages(const TechniqueImageRequest& request)
     wake_.notify_all();
 }
 
+void RenderSession::setReference(std::shared_ptr<const ReferenceImages> reference) {
+    {
+        std::lock_guard lk(mutex_);
+        const Scene* scene = pendingScene_ ? pendingScene_.get() : scene_.get();
+        if (reference && scene &&
+            (reference->image.width != scene->camera.width() || reference->image.height != scene->camera.height()))
+            throw std::invalid_argument(reference->source + ": the reference is " + std::to_string(reference->image.width) +
+                                        "x" + std::to_string(reference->image.height) + " but the render is " +
+                                        std::to_string(scene->camera.width()) + "x" + std::to_string(scene->camera.height()));
+        reference_ = std::move(reference);
+        referenceChanged_ = true;
+        ++commands_;
+    }
+    wake_.notify_all();
+}
+
+void RenderSession::clearErrorHistory() {
+    {
+        std::lock_guard lk(mutex_);
+        clearHistory_ = true;
+        ++commands_;
+    }
+    wake_.notify_all();
+}
+
 std::shared_ptr<const SessionSnapshot> RenderSession::snapshot() const {
     std::lock_guard lk(mutex_);
     if ((restart_ || resetRequested_ || quit_) && renderer_) renderer_->cancel();
@@ -194,8 +219,15 @@ void RenderSession::publish(bool withTechniques) {
     auto snap = std::make_shared<SessionSnapshot>();
     TechniqueImageRequest request;
     std::shared_ptr<const SessionSnapshot> previous;
+    std::shared_ptr<const ReferenceImages> reference;
     {
         std::lock_guard lk(mutex_);
+        reference = reference_;
+        if (referenceChanged_ || clearHistory_) {  // a new reference: the old curves measured something else
+            history_ = std::make_shared<std::vector<ErrorCurve>>();
+            if (referenceChanged_) curve_ = {};
+            referenceChanged_ = clearHistory_ = false;
+        }
         request = request_;
         requestChanged_ = false;
         snap->commands = commands_;
@@ -253,12 +285,50 @@ void RenderSession::publish(bool withTechniques) {
             snap->thumbnails = previous->thumbnails;
             snap->large = previous->large;
         }
+        measureError(*snap, reference);
     }
+    snap->errorHistory = history_;
     {
         std::lock_guard lk(mutex_);
         snapshot_ = std::move(snap);
     }
     changed_.notify_all();
+}
+
+// Error of the published image (the one the user sees) at the checkpoints of
+// error_curve.h, and at the last iteration before the render stops.
+void RenderSession::measureError(SessionSnapshot& snap, const std::shared_ptr<const ReferenceImages>& ref) {
+    snap.reference = ref;
+    if (!ref) return;
+    const SessionStats& st = snap.stats;
+    if (ref->image.width != st.width || ref->image.height != st.height) {
+        snap.referenceNote = "the reference is " + std::to_string(ref->image.width) + "x" + std::to_string(ref->image.height) +
+                             ", the render " + std::to_string(st.width) + "x" + std::to_string(st.height) + ": no error measured";
+        return;
+    }
+    if (ref->maxLength > 0 && ref->maxLength != snap.settings.maxLength)
+        snap.referenceNote = "the reference has lengths k <= " + std::to_string(ref->maxLength) + ", the render k <= " +
+                             std::to_string(snap.settings.maxLength) + ": the error levels off at their difference";
+    if (curve_.generation != st.generation || curve_.label.empty()) {
+        curve_ = {};
+        curve_.label = configurationLabel(snap.settings);
+        curve_.settings = snap.settings;
+        curve_.generation = st.generation;
+    }
+    const bool stopping = st.state != SessionState::Rendering && st.spp > 0 &&
+                          (curve_.points.empty() || curve_.points.back().spp != st.spp);
+    if (curve_.due(st.seconds, st.spp) || stopping) curve_.points.push_back({st.seconds, st.spp, errorMetrics(snap.image, ref->image)});
+    snap.errorCurve = curve_;
+}
+
+// At a restart: the running configuration's curve joins the earlier ones
+// (a new scene starts afresh: its errors are not comparable).
+void RenderSession::archiveCurve(bool sceneChanged) {
+    auto h = std::make_shared<std::vector<ErrorCurve>>(sceneChanged ? std::vector<ErrorCurve>{} : *history_);
+    if (!sceneChanged && curve_.points.size() >= 2) h->push_back(curve_);
+    if (h->size() > kErrorHistory) h->erase(h->begin(), h->begin() + std::ptrdiff_t(h->size() - kErrorHistory));
+    history_ = std::move(h);
+    curve_ = {};
 }
 
 void RenderSession::run() {
@@ -277,7 +347,9 @@ void RenderSession::run() {
             auto scene = pendingScene_;
             RenderSettings settings = pendingSettings_;
             auto old = std::move(renderer_);
+            const bool sceneChanged = scene != scene_;
             lk.unlock();
+            archiveCurve(sceneChanged);
             old.reset();  // free the old technique buffers before allocating new ones
             std::unique_ptr<ProgressiveRenderer> r;
             std::string error;
@@ -304,6 +376,7 @@ void RenderSession::run() {
             if (renderer_) renderer_->reset();
             ++generation_;
             lk.unlock();
+            archiveCurve(false);
             publish(true);
             lk.lock();
             continue;

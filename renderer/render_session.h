@@ -12,6 +12,8 @@
 #include <optional>
 #include <thread>
 #include <vector>
+#include "convergence.h"
+#include "error_curve.h"
 #include "film.h"
 #include "progressive_renderer.h"
 
@@ -64,6 +66,11 @@ struct SessionSnapshot {
     std::vector<TechniqueSnapshot> thumbnails;  // of the requested techniques that are active
     std::optional<TechniqueSnapshot> large;
     uint64_t commands = 0;  // how many commands this snapshot reflects
+    // Error against the reference (error_curve.h), when one is set.
+    std::shared_ptr<const ReferenceImages> reference;
+    std::string referenceNote;  // why no error is measured, or a caveat
+    ErrorCurve errorCurve;      // the running configuration (this generation)
+    std::shared_ptr<const std::vector<ErrorCurve>> errorHistory;  // earlier configurations, oldest first
 };
 
 class RenderSession {
@@ -84,6 +91,14 @@ public:
     void reset();
     void setTarget(int spp, double seconds);  // 0 = no limit; rendering stops when one is reached
     void requestTechniqueImages(const TechniqueImageRequest& request);
+    // Measure the error of every published image against this reference
+    // (nullptr: stop). Starts a new set of curves. Throws
+    // std::invalid_argument when its size differs from the scene's image.
+    void setReference(std::shared_ptr<const ReferenceImages> reference);
+    // Forget the curves of earlier configurations (the running one goes on).
+    void clearErrorHistory();
+    // Curves of this many earlier configurations are kept (the oldest goes first).
+    static constexpr size_t kErrorHistory = 8;
 
     std::shared_ptr<const SessionSnapshot> snapshot() const;
     // Blocks until the session is idle (target reached, paused, no scene or
@@ -108,6 +123,8 @@ private:
     bool idleLocked() const;
     void publish(bool withTechniques);
     void cancelLocked();
+    void archiveCurve(bool sceneChanged);
+    void measureError(SessionSnapshot& snap, const std::shared_ptr<const ReferenceImages>& ref);
 
     const int threads_;
     const bool background_;
@@ -122,6 +139,8 @@ private:
     int targetSpp_ = 0;
     double targetSeconds_ = 0;
     TechniqueImageRequest request_;
+    std::shared_ptr<const ReferenceImages> reference_;
+    bool referenceChanged_ = false, clearHistory_ = false;
     // Render-thread state; the pointers change only under mutex_.
     std::shared_ptr<const Scene> scene_;
     RenderSettings settings_;
@@ -130,6 +149,9 @@ private:
     uint64_t generation_ = 0;
     std::string error_;
     std::shared_ptr<const SessionSnapshot> snapshot_;
+    // Render-thread only: the error curves.
+    ErrorCurve curve_;
+    std::shared_ptr<const std::vector<ErrorCurve>> history_ = std::make_shared<std::vector<ErrorCurve>>();
     std::thread thread_;
 };
 

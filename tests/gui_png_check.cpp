@@ -1,5 +1,5 @@
-// gui_png_check FILE WIDTH HEIGHT: exit 0 when FILE is a PNG of that size (0 0: any size)
-// that is not trivial (not one colour; at least 64 distinct colours), for the
+// gui_png_check FILE WIDTH HEIGHT [MIN_COLOURS]: exit 0 when FILE is a PNG of that size
+// (0 0: any size) that is not trivial (at least MIN_COLOURS distinct colours, default 64), for the
 // GUI scripts. Reads with stb_image, independently of the code that wrote it.
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb_image.h>
@@ -8,8 +8,8 @@
 #include <set>
 
 int main(int argc, char** argv) {
-    if (argc != 4) {
-        std::fprintf(stderr, "usage: gui_png_check FILE WIDTH HEIGHT\n");
+    if (argc != 4 && argc != 5) {
+        std::fprintf(stderr, "usage: gui_png_check FILE WIDTH HEIGHT [MIN_COLOURS]\n");
         return 2;
     }
     int w = 0, h = 0, n = 0;
@@ -26,8 +26,9 @@ int main(int argc, char** argv) {
         std::printf("%s: expected %sx%s\n", argv[1], argv[2], argv[3]);
         return 1;
     }
-    if (colours.size() < 64) {
-        std::printf("%s: trivial image (fewer than 64 colours)\n", argv[1]);
+    const size_t minColours = argc == 5 ? size_t(std::atoi(argv[4])) : 64;
+    if (colours.size() < minColours) {
+        std::printf("%s: trivial image (fewer than %zu colours)\n", argv[1], minColours);
         return 1;
     }
     return 0;

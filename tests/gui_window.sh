@@ -64,7 +64,30 @@ rc=$?
 [ "$rc" = 0 ] || bad "screenshot --state: exit $rc: $out"
 "$CHECK" "$tmp/inspector.png" 0 0 || bad "inspector screenshot"
 
-# 5. No display: say so in one line, render headless into pathlab-output/.
+# 5. Error against time: the reference travels with the state; a bad one is one line naming it.
+out=$(cd "$tmp" && timeout 300 "${XVFB[@]}" "$PL" gui --scene furnace --size 48x48 --max-length 4 --reference analytic \
+      --frames 10 --save-state "$tmp/ref.json" 2>&1)
+rc=$?
+[ "$rc" = 0 ] || bad "gui --reference analytic: exit $rc: $out"
+grep -q '"reference": "analytic"' "$tmp/ref.json" || bad "saved state lacks the reference"
+out=$("$PL" screenshot --state "$tmp/ref.json" --panel error --spp 16 --out "$tmp/error.png" 2>&1)
+rc=$?
+[ "$rc" = 0 ] || bad "screenshot --panel error: exit $rc: $out"
+# A plot has few colours (no image in it): background, grid, ink, the curve, the guide.
+"$CHECK" "$tmp/error.png" 960 600 6 || bad "error panel screenshot"
+for args in "--scene furnace --reference $tmp/missing.exr|missing.exr: no such file" \
+            "--scene cornell-smallvcm-diffuse --reference analytic|has no closed form"; do
+    a="${args%%|*}"; want="${args#*|}"
+    err=$(cd "$tmp" && timeout 60 "${XVFB[@]}" "$PL" gui $a 2>&1 >/dev/null)
+    rc=$?
+    if [ "$rc" != 2 ] || [ "$(printf '%s' "$err" | grep -c '')" != 1 ] || ! printf '%s' "$err" | grep -q "$want"; then
+        bad "gui $a -> rc=$rc, stderr: $err"
+    else
+        echo "ok: gui $a -> $err"
+    fi
+done
+
+# 6. No display: say so in one line, render headless into pathlab-output/.
 mkdir -p "$tmp/nodisplay"
 err=$(cd "$tmp/nodisplay" && env -u DISPLAY -u WAYLAND_DISPLAY timeout 300 "$PL" gui --size 48x48 --max-length 3 2>&1 >"$tmp/nodisplay.out")
 rc=$?

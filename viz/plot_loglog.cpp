@@ -44,15 +44,13 @@ Colour seriesColour(int i, bool dark) {
     return c;
 }
 
-void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) {
-    const float k = float(s);
-    const Colour bg = plot.dark ? Colour(0.10f, 0.10f, 0.11f, 1) : Colour(1, 1, 1, 1);
-    const Colour ink = plot.dark ? Colour(0.92f, 0.92f, 0.92f, 1) : Colour(0.08f, 0.08f, 0.08f, 1);
-    const Colour grid = plot.dark ? Colour(0.25f, 0.25f, 0.27f, 1) : Colour(0.86f, 0.86f, 0.86f, 1);
-    const Colour minor = plot.dark ? Colour(0.17f, 0.17f, 0.19f, 1) : Colour(0.94f, 0.94f, 0.94f, 1);
-    const float th = Canvas::textHeight(s);
-    c.rect(area, bg);
+glm::vec2 PlotFrame::at(double x, double y) const {
+    return {float(axes.x0 + (std::log10(x) - xLo) / (xHi - xLo) * axes.width()),
+            float(axes.y1 - (std::log10(y) - yLo) / (yHi - yLo) * axes.height())};
+}
 
+PlotFrame plotFrame(const Rect& area, const LogLogPlot& plot, int s) {
+    const float k = float(s), th = Canvas::textHeight(s);
     Range rx, ry;
     for (const PlotSeries& ser : plot.series)
         for (const PlotPoint& p : ser.points) {
@@ -64,13 +62,35 @@ void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) 
                 ry.add(p.yHi);
             }
         }
+    if (plot.floorY > 0) ry.add(plot.floorY);
     rx.finish();
     ry.finish();
-
     // Frame: title on top, y label above the axis, x label under the ticks, legend inside on the right.
-    const Rect r{area.x0 + 62 * k, area.y0 + th * 2 + 16 * k, area.x1 - 16 * k, area.y1 - th * 2 - 22 * k};
-    auto X = [&](double x) { return float(r.x0 + (std::log10(x) - rx.lo) / (rx.hi - rx.lo) * r.width()); };
-    auto Y = [&](double y) { return float(r.y1 - (std::log10(y) - ry.lo) / (ry.hi - ry.lo) * r.height()); };
+    PlotFrame f;
+    f.axes = {area.x0 + 62 * k, area.y0 + th * 2 + 16 * k, area.x1 - 16 * k, area.y1 - th * 2 - 22 * k};
+    f.xLo = rx.lo;
+    f.xHi = rx.hi;
+    f.yLo = ry.lo;
+    f.yHi = ry.hi;
+    return f;
+}
+
+void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) {
+    const float k = float(s);
+    const Colour bg = plot.dark ? Colour(0.10f, 0.10f, 0.11f, 1) : Colour(1, 1, 1, 1);
+    const Colour ink = plot.dark ? Colour(0.92f, 0.92f, 0.92f, 1) : Colour(0.08f, 0.08f, 0.08f, 1);
+    const Colour grid = plot.dark ? Colour(0.25f, 0.25f, 0.27f, 1) : Colour(0.86f, 0.86f, 0.86f, 1);
+    const Colour minor = plot.dark ? Colour(0.17f, 0.17f, 0.19f, 1) : Colour(0.94f, 0.94f, 0.94f, 1);
+    const float th = Canvas::textHeight(s);
+    c.rect(area, bg);
+
+    const PlotFrame f = plotFrame(area, plot, s);
+    const Rect& r = f.axes;
+    struct {
+        double lo, hi;
+    } rx{f.xLo, f.xHi}, ry{f.yLo, f.yHi};
+    auto X = [&](double x) { return f.at(x, 1.0).x; };
+    auto Y = [&](double y) { return f.at(1.0, y).y; };
     c.text(area.x0 + 8 * k, area.y0 + 6 * k, plot.title, s, ink);
     c.text(area.x0 + 8 * k, r.y0 - th - 4 * k, plot.yLabel, s, ink);
     c.text(r.x0 + (r.width() - Canvas::textWidth(plot.xLabel, s)) * 0.5f, r.y1 + th + 12 * k, plot.xLabel, s, ink);
@@ -104,9 +124,9 @@ void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) 
     // The slope guide through the first point of the first series: y = y0 (x / x0)^slope.
     std::string guideText;
     Colour guideColour = plot.dark ? Colour(0.75f, 0.75f, 0.75f, 1) : Colour(0.35f, 0.35f, 0.35f, 1);
-    if (plot.guide && !plot.series.empty()) {
+    if (plot.guide && plot.guideSeries >= 0 && size_t(plot.guideSeries) < plot.series.size()) {
         const PlotPoint* p0 = nullptr;
-        for (const PlotPoint& p : plot.series[0].points)
+        for (const PlotPoint& p : plot.series[size_t(plot.guideSeries)].points)
             if (p.x > 0 && p.y > 0) {
                 p0 = &p;
                 break;
@@ -118,6 +138,8 @@ void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) 
             guideText = plot.guideLabel;
         }
     }
+    const Colour floorColour = plot.dark ? Colour(0.85f, 0.45f, 0.45f, 1) : Colour(0.70f, 0.20f, 0.20f, 1);
+    if (plot.floorY > 0) c.dashedLine({r.x0, Y(plot.floorY)}, {r.x1, Y(plot.floorY)}, 1.f * k, 2 * k, 3 * k, floorColour);
     for (size_t i = 0; i < plot.series.size(); ++i) {
         const Colour col = seriesColour(int(i), plot.dark);
         const PlotPoint* prev = nullptr;
@@ -137,9 +159,10 @@ void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) 
     c.popClip();
 
     // Legend, top right inside the plot.
-    float lw = Canvas::textWidth(guideText, s);
+    const std::string floorText = plot.floorY > 0 ? plot.floorLabel : "";
+    float lw = std::max(Canvas::textWidth(guideText, s), Canvas::textWidth(floorText, s));
     for (const PlotSeries& ser : plot.series) lw = std::max(lw, Canvas::textWidth(ser.label, s));
-    const size_t rows = plot.series.size() + (guideText.empty() ? 0 : 1);
+    const size_t rows = plot.series.size() + (guideText.empty() ? 0 : 1) + (floorText.empty() ? 0 : 1);
     if (rows == 0) return;
     const float rowH = th + 6 * k;
     Rect box{r.x1 - lw - 44 * k, r.y0 + 8 * k, r.x1 - 8 * k, r.y0 + 8 * k + rowH * float(rows) + 6 * k};
@@ -156,6 +179,11 @@ void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) 
     if (!guideText.empty()) {
         c.dashedLine({box.x0 + 6 * k, y + th * 0.5f}, {box.x0 + 26 * k, y + th * 0.5f}, 1.5f * k, 5 * k, 3 * k, guideColour);
         c.text(box.x0 + 32 * k, y, guideText, s, ink);
+        y += rowH;
+    }
+    if (!floorText.empty()) {
+        c.dashedLine({box.x0 + 6 * k, y + th * 0.5f}, {box.x0 + 26 * k, y + th * 0.5f}, 1.f * k, 2 * k, 3 * k, floorColour);
+        c.text(box.x0 + 32 * k, y, floorText, s, ink);
     }
 }
 
