@@ -294,26 +294,31 @@ void GuiApp::requestTechniqueImages() {
     session_->requestTechniqueImages(req);
 }
 
-void GuiApp::update() {
+void GuiApp::update(bool spreadOverFrames) {
     requestTechniqueImages();
     snap_ = session_->snapshot();
     const SessionSnapshot& s = *snap_;
+    bool imageShown = false;
     if (toneMapDirty_ || s.stats.generation != shownGeneration_ || s.stats.spp != shownSpp_) {
         renderView_.update(s.image, st_.toneMap);
-        ++displayVersion_;
+        ++imageVersion_;
         shownGeneration_ = s.stats.generation;
         shownSpp_ = s.stats.spp;
+        imageShown = true;
     }
     // Technique images change only when the session took new ones (techniqueSpp,
-    // request, restart); other snapshots carry the previous ones along.
-    if (toneMapDirty_ || s.techniqueSpp != shownTechniqueSpp_ || s.stats.generation != shownTechniqueGeneration_ ||
-        !(s.request == shownRequest_)) {
+    // request, restart); other snapshots carry the previous ones along. A new
+    // image and new thumbnails in the same snapshot are shown one frame apart
+    // (software OpenGL: each costs a good part of a frame), a new tone map at once.
+    const bool deferred = spreadOverFrames && imageShown && !toneMapDirty_;
+    if (!deferred && (toneMapDirty_ || s.techniqueSpp != shownTechniqueSpp_ || s.stats.generation != shownTechniqueGeneration_ ||
+                      !(s.request == shownRequest_))) {
         grid_.update(s.thumbnails, st_.toneMap);
         if (s.large) {
             if (s.large->kind == Film::TechniqueImage::Weight) largeView_.show(viz::weightColours(s.large->image));
             else largeView_.update(s.large->image, st_.toneMap);
         }
-        ++displayVersion_;
+        ++techniqueVersion_;
         shownTechniqueSpp_ = s.techniqueSpp;
         shownTechniqueGeneration_ = s.stats.generation;
         shownRequest_ = s.request;
@@ -516,6 +521,14 @@ void GuiApp::drawErrorPlotInto(viz::Canvas& c, const viz::Rect& area, int textSc
     const std::vector<ErrorCurve> none;
     viz::LogLogPlot plot = viz::liveErrorPlot(s.errorHistory ? *s.errorHistory : none, s.errorCurve, s.reference->relMseFloor);
     viz::drawLogLogPlot(c, area, plot, textScale);
+}
+
+uint64_t GuiApp::textureVersion(unsigned texture) const {
+    const std::pair<const viz::Framebuffer*, const std::string*> panels[] = {
+        {&renderFb_, &renderKey_}, {&sceneFb_, &sceneKey_}, {&gridFb_, &gridKey_}, {&largeFb_, &largeKey_}, {&errorFb_, &errorKey_}};
+    for (const auto& [fb, k] : panels)
+        if (fb->texture() == texture && texture != 0) return std::hash<std::string>{}(*k) | 1;
+    return 0;
 }
 
 void GuiApp::exportPanel(Panel p) {

@@ -47,8 +47,9 @@ public:
     RenderSession& session() { return *session_; }
     const Scene& scene() const { return *scene_; }
     // Pulls the latest snapshot and, when the inspected pixel or sample changed,
-    // replays the sample. frame() calls it; headless code calls it directly.
-    void update();
+    // replays the sample. frame() calls it (spreading a new image and new
+    // thumbnails over two frames); headless code calls it directly.
+    void update(bool spreadOverFrames = false);
     // A panel drawn offscreen at its natural size (or width x height where that applies).
     viz::Rgba8Image drawPanel(Panel p, int width = 0, int height = 0);
     const PathRecord* record() const { return record_ ? &*record_ : nullptr; }
@@ -56,6 +57,10 @@ public:
     // Grid thumbnails: each is the mean of factor x factor pixels.
     int thumbnailFactor() const;
 
+    // What a panel framebuffer's texture shows now (a hash of its key; 0 for
+    // other textures): new contents behind the same texture are damage to the
+    // window loop's incremental drawing (gui_presenter.h).
+    uint64_t textureVersion(unsigned texture) const;
     // Set by shortcuts/buttons; the window loop writes the PNG after drawing.
     std::optional<std::string> takeWindowExport();
     void status(const std::string& message, bool error = false);
@@ -102,7 +107,7 @@ private:
     uint64_t shownTechniqueGeneration_ = ~0ull;
     TechniqueImageRequest shownRequest_;
     bool toneMapDirty_ = true;
-    uint64_t displayVersion_ = 0;  // +1 whenever a displayed image is uploaded again
+    uint64_t imageVersion_ = 0, techniqueVersion_ = 0;  // +1 whenever the image / technique images are uploaded again
     // What each window's framebuffer shows; redrawn only when this changes (software GL is slow).
     std::string renderKey_, sceneKey_, gridKey_, largeKey_, errorKey_;
 

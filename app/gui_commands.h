@@ -14,6 +14,7 @@ struct GuiOptions {
     int frames = 0;          // > 0: quit after this many frames (tests)
     std::string screenshot;  // with frames: the window's last frame as PNG
     std::string saveState;   // on quit: the state as JSON
+    bool checkDrawing = false;  // tests: compare every incremental frame with a full redraw
     int windowWidth = 1600, windowHeight = 1000;
     float uiScale = 0.f;     // 0: from the monitor's content scale
 };

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <thread>
 #include "gui_commands.h"
+#include "gui_presenter.h"
 #include "gui_style.h"
 #include "renderer/image.h"
 #include "scenes/scene_library.h"
@@ -63,6 +64,10 @@ int headlessFallback(const GuiOptions& o, const std::string& why) {
     app.session().waitUntilIdle(3600.0);
     app.update();
     writeRender(*app.session().snapshot());
+    if (gl->backend() == viz::GlBackend::OSMesa) {  // Dear ImGui's loader reaches GLX and EGL contexts only
+        std::printf("window screenshot: skipped (Dear ImGui cannot draw in an OSMesa context: %s)\n", gl->description().c_str());
+        return 0;
+    }
     std::string window = dir + "/window.png";
     viz::writePng(window, drawWindowOffscreen(app, o.windowWidth, o.windowHeight, 3, 1.f));
     std::printf("window screenshot: %s (%s)\n", window.c_str(), gl->description().c_str());
@@ -114,19 +119,38 @@ int guiCommand(const GuiOptions& o) {
             throw;
         }
         using Clock = std::chrono::steady_clock;
-        auto last = Clock::now();
-        double maxInterval = 0, sumInterval = 0;
-        int counted = 0;
-        auto lastInput = Clock::now();
-        uint64_t lastSpp = ~0ull;
-        int frames = 0;
+        constexpr double kFrameMs = 16.0;
+        constexpr int kWarmUp = 3;
+        int over33 = 0;
+        auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+        // Frame statistics (printed with --frames): the interval between UI
+        // frames (input handled, panels updated), and where the time of the
+        // frames that were drawn goes: the panels (GuiApp::frame), ImGui's
+        // drawing, the buffer swap.
+        struct Stat {
+            double sum = 0, max = 0;
+            int n = 0;
+            void add(double v) {
+                sum += v;
+                max = std::max(max, v);
+                ++n;
+            }
+            double mean() const { return n ? sum / n : 0.0; }
+        } interval, panels, drawing, swapping;
+        int frames = 0, drawn = 0, checked = 0;
+        long differing = 0;
+        double redrawn = 0;  // sum of the fractions of the window re-drawn
+        // The window must be drawn again in full after an expose or a resize.
+        bool exposed = true;
+        glfwSetWindowUserPointer(window, &exposed);
+        glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { *static_cast<bool*>(glfwGetWindowUserPointer(w)) = true; });
+        FramePresenter presenter;
+        auto last = Clock::now(), lastInput = Clock::now();
         while (!glfwWindowShouldClose(window) && !app->wantsQuit()) {
-            // Pacing: a frame every ~25 ms while the user interacts or the image
-            // changes; when idle, sleep until an event (at most 100 ms), so that a
-            // software-rendered UI leaves the cores to the renderer.
-            const uint64_t spp = app->session().snapshot()->stats.spp;
-            const bool busy = Clock::now() - lastInput < std::chrono::seconds(1) || spp != lastSpp || o.frames > 0;
-            lastSpp = spp;
+            // Pacing: a frame every 16 ms while the user interacts or the
+            // renderer runs; otherwise sleep until an event (at most 100 ms).
+            const SessionState state = app->session().snapshot()->stats.state;
+            const bool busy = Clock::now() - lastInput < std::chrono::seconds(1) || state == SessionState::Rendering || o.frames > 0;
             if (busy) glfwPollEvents();
             else glfwWaitEventsTimeout(0.1);
             ImGui_ImplOpenGL3_NewFrame();
@@ -140,20 +164,28 @@ int guiCommand(const GuiOptions& o) {
                 for (bool down : io.KeysDown)
                     if (down) lastInput = Clock::now();
             }
+            const auto t0 = Clock::now();
             app->frame();
+            const auto t1 = Clock::now();
             ImGui::Render();
-            int fw, fh;
-            glfwGetFramebufferSize(window, &fw, &fh);
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            glViewport(0, 0, fw, fh);
-            glClearColor(0.06f, 0.06f, 0.07f, 1.f);
-            glClear(GL_COLOR_BUFFER_BIT);
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             ++frames;
             const bool lastFrame = o.frames > 0 && frames >= o.frames;
             std::optional<std::string> exportPath = app->takeWindowExport();
             if (lastFrame && !o.screenshot.empty()) exportPath = o.screenshot;
+            // Only what changed is drawn again (gui_presenter.h): software
+            // OpenGL spends most of a frame rasterising the window.
+            FramePresenter::Result shown = presenter.present(
+                *ImGui::GetDrawData(), [&](ImTextureID t) { return app->textureVersion(unsigned(reinterpret_cast<uintptr_t>(t))); },
+                exposed);
+            const auto t2 = Clock::now();
+            if (shown.drawn && o.checkDrawing) {
+                differing += presenter.verify(*ImGui::GetDrawData());
+                ++checked;
+            }
             if (exportPath) {
+                int fw, fh;
+                glfwGetFramebufferSize(window, &fw, &fh);
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
                 glReadBuffer(GL_BACK);
                 try {
                     std::filesystem::path dir = std::filesystem::path(*exportPath).parent_path();
@@ -168,19 +200,29 @@ int guiCommand(const GuiOptions& o) {
                     }
                 }
             }
-            glfwSwapBuffers(window);
-            // At most 40 frames per second.
-            auto now = Clock::now();
-            double ms = std::chrono::duration<double, std::milli>(now - last).count();
-            if (ms < 25.0) {
-                std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(25.0 - ms));
-                now = Clock::now();
-                ms = std::chrono::duration<double, std::milli>(now - last).count();
+            if (shown.drawn) {
+                const auto t3 = Clock::now();
+                glfwSwapBuffers(window);
+                const auto t4 = Clock::now();
+                if (frames > kWarmUp && !exportPath) {
+                    panels.add(ms(t0, t1));
+                    drawing.add(ms(t1, t2));
+                    swapping.add(ms(t3, t4));
+                    redrawn += shown.fraction;
+                }
+                ++drawn;
+                exposed = false;
             }
-            if (frames > 1 && !exportPath) {  // a PNG export is not a UI frame
-                maxInterval = std::max(maxInterval, ms);
-                sumInterval += ms;
-                ++counted;
+            // At most 60 frames per second (an unchanged frame costs well under a millisecond).
+            auto now = Clock::now();
+            if (ms(last, now) < kFrameMs) {
+                std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(kFrameMs - ms(last, now)));
+                now = Clock::now();
+            }
+            // Frames 1-3 start up (shaders compiled, the back buffer probed); exports and checks are not UI frames.
+            if (frames > kWarmUp && !exportPath && !o.checkDrawing) {
+                interval.add(ms(last, now));
+                if (ms(last, now) > 33.0) ++over33;
             }
             last = now;
             if (lastFrame) break;
@@ -194,9 +236,16 @@ int guiCommand(const GuiOptions& o) {
         }
         if (o.frames > 0) {
             const SessionStats& st = app->session().snapshot()->stats;
-            std::printf("gui: %d frames, frame interval mean %.1f ms, max %.1f ms; render %llu spp (%s)\n", frames,
-                        counted > 0 ? sumInterval / counted : 0.0, maxInterval, (unsigned long long)st.spp,
-                        sessionStateName(st.state));
+            std::printf("gui: %d frames, frame interval mean %.1f ms, max %.1f ms, %d over 33 ms (after %d start-up frames); "
+                        "render %llu spp (%s)\n",
+                        frames, interval.mean(), interval.max, over33, kWarmUp, (unsigned long long)st.spp, sessionStateName(st.state));
+            std::printf("gui: %d frames drawn (%.0f%% of the window each on average; the others unchanged); per drawn frame "
+                        "(mean / max ms): panels %.1f / %.1f, drawing %.1f / %.1f, swap %.1f / %.1f\n",
+                        drawn, drawing.n ? 100.0 * redrawn / drawing.n : 0.0, panels.mean(), panels.max, drawing.mean(), drawing.max,
+                        swapping.mean(), swapping.max);
+            if (o.checkDrawing)
+                std::printf("gui: incremental drawing (%s) checked on %d frames: %ld pixels differ from a full redraw\n",
+                            presenter.direct() ? "into the back buffer" : "through a framebuffer", checked, differing);
             if (!o.screenshot.empty() && code == 0) std::printf("screenshot: %s\n", o.screenshot.c_str());
         }
     }

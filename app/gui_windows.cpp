@@ -13,6 +13,10 @@ namespace {
 const ImVec4 kErrorColour(1.f, 0.45f, 0.4f, 1.f);
 const ImVec4 kWarnColour(1.f, 0.75f, 0.3f, 1.f);
 const ImVec4 kDimColour(0.6f, 0.6f, 0.6f, 1.f);
+// Windows whose content is mostly a panel's framebuffer draw no background of
+// their own (the window's clear colour shows instead): with software OpenGL
+// every pixel drawn twice costs frame time.
+constexpr ImGuiWindowFlags kImageWindow = ImGuiWindowFlags_NoBackground;
 
 ImTextureID textureId(GLuint t) { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(t)); }
 
@@ -65,7 +69,7 @@ static bool beginPanel(GuiState& st, bool apply, const char* name, ImVec2 pos, I
 }
 
 void GuiApp::frame() {
-    update();
+    update(true);
     nextHovered_.reset();
     controlsWindow();
     renderWindow();
@@ -274,7 +278,7 @@ void GuiApp::statsWindow() {
 
 void GuiApp::renderWindow() {
     if (!beginPanel(st_, applyLayout_, "Render", {0.2f, 0.f}, {0.36f, 0.6f}, nullptr,
-                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | kImageWindow)) {
         ImGui::End();
         return;
     }
@@ -290,7 +294,7 @@ void GuiApp::renderWindow() {
     ImVec2 avail = ImGui::GetContentRegionAvail();
     int w = std::max(16, int(avail.x)), h = std::max(16, int(avail.y));
     viz::Rect area{0, 0, float(w), float(h)};
-    std::string k = key("%llu %g %g %g %d %d %d %d", (unsigned long long)displayVersion_, st_.viewport.zoom, st_.viewport.centre.x,
+    std::string k = key("%llu %g %g %g %d %d %d %d", (unsigned long long)imageVersion_, st_.viewport.zoom, st_.viewport.centre.x,
                         st_.viewport.centre.y, st_.pixel ? st_.pixel->x : -1, st_.pixel ? st_.pixel->y : -1, w, h);
     if (k != renderKey_) {
         renderFb_.resize(w, h);
@@ -336,7 +340,7 @@ void GuiApp::sceneWindow() {
     const bool withPlot = !st_.reference.empty();
     if (placeErrorWindow_) st_.layout.erase("Scene");
     if (!beginPanel(st_, applyLayout_ || placeErrorWindow_, "Scene", {0.56f, 0.f}, {0.44f, withPlot ? 0.32f : 0.6f}, nullptr,
-                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | kImageWindow)) {
         ImGui::End();
         return;
     }
@@ -381,7 +385,8 @@ void GuiApp::sceneWindow() {
 }
 
 void GuiApp::gridWindow() {
-    if (!beginPanel(st_, applyLayout_, "Techniques", {0.2f, 0.6f}, {0.5f, 0.4f}, nullptr, ImGuiWindowFlags_HorizontalScrollbar)) {
+    if (!beginPanel(st_, applyLayout_, "Techniques", {0.2f, 0.6f}, {0.5f, 0.4f}, nullptr,
+                    ImGuiWindowFlags_HorizontalScrollbar | kImageWindow)) {
         ImGui::End();
         return;
     }
@@ -416,20 +421,33 @@ void GuiApp::gridWindow() {
     ImGui::TextColored(kDimColour, "click a box: on/off, a cell: open large, k=/s= headers: the whole row/column");
 
     layoutGrid();
-    std::string k = key("%p %llu %s %d %d %d %d %d %d %llu", (const void*)scene_.get(), (unsigned long long)displayVersion_,
+    // The grid scrolls inside the window: only its visible part is drawn
+    // (software OpenGL), the item keeps the grid's full size for scrolling and hit tests.
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(ImVec2(float(gridLayout_.width), float(gridLayout_.height)));
+    const ImVec2 clipMin = ImGui::GetWindowDrawList()->GetClipRectMin(), clipMax = ImGui::GetWindowDrawList()->GetClipRectMax();
+    const int vx0 = std::clamp(int(std::floor(clipMin.x - origin.x)), 0, gridLayout_.width);
+    const int vy0 = std::clamp(int(std::floor(clipMin.y - origin.y)), 0, gridLayout_.height);
+    const int vx1 = std::clamp(int(std::ceil(clipMax.x - origin.x)), vx0, gridLayout_.width);
+    const int vy1 = std::clamp(int(std::ceil(clipMax.y - origin.y)), vy0, gridLayout_.height);
+    std::string k = key("%p %llu %s %d %d %d %d %d %d %llu %d %d %d %d", (const void*)scene_.get(), (unsigned long long)techniqueVersion_,
                         st_.settings.techniques.c_str(),
                         int(st_.settings.algorithm), K, int(st_.gridKind), hovered_ ? hovered_->s : -1,
                         hovered_ ? hovered_->t : -1, gridLayout_.width * 100000 + gridLayout_.height,
-                        (unsigned long long)snap_->techniqueSpp);
-    if (k != gridKey_) {
-        gridFb_.resize(gridLayout_.width, gridLayout_.height);
-        gridFb_.bind();
-        canvas_->begin(gridLayout_.width, gridLayout_.height);
-        drawGridInto(*canvas_);
-        canvas_->end();
-        gridKey_ = k;
+                        (unsigned long long)snap_->techniqueSpp, vx0, vy0, vx1, vy1);
+    if (vx1 > vx0 && vy1 > vy0) {
+        if (k != gridKey_) {
+            gridFb_.resize(vx1 - vx0, vy1 - vy0);
+            gridFb_.bind();
+            canvas_->begin(vx1 - vx0, vy1 - vy0, {float(vx0), float(vy0)});
+            drawGridInto(*canvas_);
+            canvas_->end();
+            gridKey_ = k;
+        }
+        // GL rows are bottom-up.
+        ImGui::GetWindowDrawList()->AddImage(textureId(gridFb_.texture()), ImVec2(origin.x + vx0, origin.y + vy0),
+                                             ImVec2(origin.x + vx1, origin.y + vy1), ImVec2(0, 1), ImVec2(1, 0));
     }
-    framebufferImage(gridFb_);
     if (ImGui::IsItemHovered()) {
         viz::GridHit hit = viz::gridHit(gridLayout_, mouseInItem());
         TechniquePlan plan = uiPlan();
@@ -487,7 +505,7 @@ void GuiApp::errorWindow() {
     if (placeErrorWindow_) st_.layout.erase("Error vs time");
     bool open = true;
     if (!beginPanel(st_, applyLayout_ || placeErrorWindow_, "Error vs time", {0.56f, 0.32f}, {0.44f, 0.28f}, &open,
-                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | kImageWindow)) {
         ImGui::End();
         if (!open) loadReference("");
         return;
@@ -536,7 +554,7 @@ void GuiApp::largeTechniqueWindow() {
             ImVec2 avail = ImGui::GetContentRegionAvail();
             int w = std::max(16, int(avail.x)), h = std::max(16, int(avail.y));
             viz::Rect area{0, 0, float(w), float(h)};
-            std::string k = key("%llu %d %d %d %d", (unsigned long long)displayVersion_, t.s, t.t, w, h);
+            std::string k = key("%llu %d %d %d %d", (unsigned long long)techniqueVersion_, t.s, t.t, w, h);
             if (k != largeKey_) {
                 largeFb_.resize(w, h);
                 largeFb_.bind();

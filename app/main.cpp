@@ -110,6 +110,7 @@ int main(int argc, char** argv) {
     gui->add_option("--frames", guiOpt.frames, "quit after N frames (tests)")->check(CLI::Range(1, 1 << 30));
     gui->add_option("--screenshot", guiOpt.screenshot, "with --frames: write the last frame as PNG");
     gui->add_option("--save-state", guiOpt.saveState, "on quit: write the state as JSON (e.g. after --frames)");
+    gui->add_flag("--check-drawing", guiOpt.checkDrawing, "tests: compare each incrementally drawn frame with a full redraw");
     std::string windowSize;
     gui->add_option("--window-size", windowSize, "WxH of the window (default 1600x1000)");
     gui->add_option("--ui-scale", guiOpt.uiScale, "font and widget scale (default: the monitor's)")->check(CLI::Range(0.5, 4.0));

@@ -1,4 +1,4 @@
-// `pathlab screenshot`: the GUI's panels drawn headless (EGL surfaceless),
+// `pathlab screenshot`: the GUI's panels drawn headless (EGL, else OSMesa),
 // after rendering --spp samples per pixel with the state's settings.
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -57,6 +57,9 @@ int screenshotCommand(const ScreenshotOptions& o) {
         if (!existed) std::filesystem::remove(o.out);
     }
     viz::HeadlessContext context;  // throws with the reason
+    if (window && context.backend() == viz::GlBackend::OSMesa)
+        throw std::runtime_error("--panel window: Dear ImGui's OpenGL 3 backend (libimgui-dev) loads OpenGL through "
+                                 "libGL/GLX and cannot draw in an OSMesa context; use EGL (PATHLAB_GL=egl) or another --panel");
     GuiState st = o.state;
     st.targetSpp = o.spp;
     st.targetSeconds = 0;

@@ -1,4 +1,5 @@
 #include "film.h"
+#include <algorithm>
 #include <atomic>
 
 namespace pl {
@@ -16,7 +17,7 @@ Film::Film(int width, int height, const TechniquePlan* plan, bool techniqueImage
     sumSq_.assign(n * 3, 0.0);
     slots_ = plan ? plan->slotCount() : 0;
     counters_ = std::make_unique<Counter[]>(size_t(slots_) + 1);
-    if (techniqueImages_) technique_.assign(size_t(slots_), std::vector<float>(n * 8, 0.f));
+    if (techniqueImages_) technique_ = ZeroedBuffer(size_t(slots_) * n * 8);
 }
 
 void Film::add(const Contribution& c) {
@@ -42,7 +43,7 @@ void Film::add(const Contribution& c) {
     add(px[1], c.weighted.y);
     add(px[2], c.weighted.z);
     if (techniqueImages_ && c.slot >= 0) {
-        float* t = &technique_[c.slot][p * 8];
+        float* t = techniquePixel(c.slot, p);
         add(t[0], c.weighted.x);
         add(t[1], c.weighted.y);
         add(t[2], c.weighted.z);
@@ -69,7 +70,7 @@ void Film::reset() {
     std::fill(splat_.begin(), splat_.end(), 0.f);
     std::fill(sum_.begin(), sum_.end(), 0.0);
     std::fill(sumSq_.begin(), sumSq_.end(), 0.0);
-    for (auto& t : technique_) std::fill(t.begin(), t.end(), 0.f);
+    technique_.zero();
     for (int i = 0; i <= slots_; ++i) counters_[i].nan = counters_[i].inf = counters_[i].negative = 0;
     iterations_ = 0;
 }
@@ -96,9 +97,10 @@ Image Film::standardError() const {
 Image Film::techniqueImage(int slot, TechniqueImage kind) const {
     Image img(width_, height_);
     if (!techniqueImages_ || slot < 0 || slot >= slots_) return img;
-    const std::vector<float>& t = technique_[slot];
+    const size_t n = size_t(width_) * height_;
+    const float* t = technique_.data() + size_t(slot) * n * 8;
     const float inv = iterations_ ? 1.f / float(iterations_) : 0.f;
-    for (size_t p = 0; p < size_t(width_) * height_; ++p) {
+    for (size_t p = 0; p < n; ++p) {
         const float* v = &t[p * 8];
         for (int c = 0; c < 3; ++c) {
             switch (kind) {
@@ -108,6 +110,31 @@ Image Film::techniqueImage(int slot, TechniqueImage kind) const {
             }
         }
     }
+    return img;
+}
+
+Image Film::techniqueImage(int slot, TechniqueImage kind, int factor) const {
+    if (factor <= 1) return techniqueImage(slot, kind);
+    const int w = (width_ + factor - 1) / factor, h = (height_ + factor - 1) / factor;
+    Image img(w, h);
+    if (!techniqueImages_ || slot < 0 || slot >= slots_) return img;
+    const float* t = technique_.data() + size_t(slot) * width_ * height_ * 8;
+    const float inv = iterations_ ? 1.f / float(iterations_) : 0.f;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            Rgb sum(0.f);
+            int n = 0;
+            for (int j = y * factor; j < std::min(height_, (y + 1) * factor); ++j)
+                for (int i = x * factor; i < std::min(width_, (x + 1) * factor); ++i, ++n) {
+                    const float* v = &t[(size_t(j) * width_ + i) * 8];
+                    switch (kind) {
+                    case TechniqueImage::Weighted: sum += Rgb(v[0] * inv, v[1] * inv, v[2] * inv); break;
+                    case TechniqueImage::Unweighted: sum += Rgb(v[3] * inv, v[4] * inv, v[5] * inv); break;
+                    case TechniqueImage::Weight: sum += Rgb(v[7] > 0.f ? v[6] / v[7] : 0.f); break;
+                    }
+                }
+            img.set(x, y, sum / float(n));
+        }
     return img;
 }
 
@@ -123,9 +150,7 @@ SampleCounters Film::counters(int slot) const {
 }
 
 size_t Film::techniqueBytes() const {
-    size_t b = 0;
-    for (auto& t : technique_) b += t.size() * sizeof(float);
-    return b;
+    return technique_.size() * sizeof(float);
 }
 
 }  // namespace pl

@@ -14,6 +14,7 @@
 #include <vector>
 #include "bpt.h"
 #include "image.h"
+#include "zeroed_buffer.h"
 
 namespace pl {
 
@@ -40,6 +41,9 @@ public:
     Image standardError() const;
     enum class TechniqueImage { Weighted, Unweighted, Weight };
     Image techniqueImage(int slot, TechniqueImage kind) const;
+    // The same, each output pixel the mean of factor x factor pixels (partial
+    // blocks at the right and bottom average what they cover): thumbnails.
+    Image techniqueImage(int slot, TechniqueImage kind, int factor) const;
     SampleCounters counters(int slot) const;  // slot -1: all techniques
     size_t techniqueBytes() const;
 
@@ -51,8 +55,10 @@ private:
     std::vector<float> current_;       // this iteration, own-pixel contributions, RGB
     std::vector<float> splat_;         // this iteration, splats (atomic), RGB
     std::vector<double> sum_, sumSq_;  // over iterations, RGB
-    // Per slot: 8 floats per pixel: weighted RGB, unweighted RGB, weight sum, count.
-    std::vector<std::vector<float>> technique_;
+    // Per slot, 8 floats per pixel: weighted RGB, unweighted RGB, weight sum,
+    // count; slot j's pixels start at j * width * height * 8.
+    ZeroedBuffer technique_;
+    float* techniquePixel(int slot, size_t p) { return technique_.data() + (size_t(slot) * width_ * height_ + p) * 8; }
     struct Counter { std::atomic<uint64_t> nan{0}, inf{0}, negative{0}; };
     std::unique_ptr<Counter[]> counters_;
     int slots_ = 0;

@@ -1,11 +1,7 @@
 #include "render_session.h"
 #include <chrono>
 #include <stdexcept>
-#if defined(__linux__)
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
+#include <tbb/parallel_for.h>
 
 namespace pl {
 
@@ -273,11 +269,14 @@ void RenderSession::publish(bool withTechniques) {
                 ts.slot = plan_->slot(t.s, t.t);
                 ts.kind = request.kind;
                 ts.factor = factor;
-                ts.image = downsample(film.techniqueImage(ts.slot, request.kind), factor);
+                ts.image = film.techniqueImage(ts.slot, request.kind, factor);
                 return ts;
             };
-            for (const Technique& t : request.thumbnails)
-                if (auto ts = take(t, request.factor)) snap->thumbnails.push_back(std::move(*ts));
+            // Each thumbnail reads its technique's whole buffer: in parallel.
+            std::vector<std::optional<TechniqueSnapshot>> taken(request.thumbnails.size());
+            tbb::parallel_for(size_t(0), taken.size(), [&](size_t i) { taken[i] = take(request.thumbnails[i], request.factor); });
+            for (auto& ts : taken)
+                if (ts) snap->thumbnails.push_back(std::move(*ts));
             if (request.large) snap->large = take(*request.large, 1);
         } else {  // keep the previous technique images (taken at techniqueSpp)
             snap->request = previous->request;
@@ -332,11 +331,8 @@ void RenderSession::archiveCurve(bool sceneChanged) {
 }
 
 void RenderSession::run() {
-#if defined(__linux__)
-    // Linux nice values are per thread and inherited by the threads this one
-    // starts: oneTBB's workers, created at the first parallel_for below.
-    if (background_) setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 5);
-#endif
+    // Background: this thread and the render's workers yield to the UI.
+    if (background_) BackgroundPriority::setForThisThread(true);
     using Clock = std::chrono::steady_clock;
     auto lastTechniques = Clock::now();
     std::unique_lock lk(mutex_);
@@ -355,6 +351,7 @@ void RenderSession::run() {
             std::string error;
             try {
                 r = std::make_unique<ProgressiveRenderer>(*scene, settings, true, threads_);
+                if (background_) r->runInBackground();
             } catch (const std::exception& e) {
                 error = e.what();
             }

@@ -75,8 +75,8 @@ struct SessionSnapshot {
 
 class RenderSession {
 public:
-    // `background`: run the render threads at a lower OS priority (nice +5)
-    // so that a UI thread on the same cores stays responsive.
+    // `background`: the render threads yield to the UI's (nice 10,
+    // background_priority.h), so that its frames hardly wait for them.
     explicit RenderSession(int threads = 0, bool background = false);
     ~RenderSession();
     RenderSession(const RenderSession&) = delete;

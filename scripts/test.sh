@@ -7,7 +7,7 @@ bash scripts/build.sh
 (cd build && ctest --output-on-failure -j"$(nproc)")
 
 # Sanitizer build: no GUI, no benchmarks, only the tests below.
-SAN_TESTS="test_mis test_furnace test_agreement test_point_plane test_replay test_techniques test_chi2_bsdf test_chi2_lights test_gltf_corpus test_gltf_loader"
+SAN_TESTS="test_error_curve test_mis test_furnace test_agreement test_point_plane test_replay test_techniques test_chi2_bsdf test_chi2_lights test_gltf_corpus test_gltf_loader"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPATHLAB_SANITIZE=ON -DPATHLAB_GUI=OFF -DPATHLAB_BENCH=OFF >/dev/null
 targets=()
 for t in $SAN_TESTS; do [ -f "tests/$t.cpp" ] && targets+=("$t"); done

@@ -16,6 +16,16 @@ foreach(src ${PATHLAB_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE PATHLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PATHLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS ${name})
 endforeach()
+# The render-view tests once more on the OSMesa fallback (viz/headless_osmesa.cpp),
+# and `--panel window` refused there in one line (Dear ImGui's GL loader needs GLX/EGL).
+if(TARGET test_viz_render_view)
+  add_test(NAME test_viz_render_view_osmesa COMMAND test_viz_render_view)
+  set_tests_properties(test_viz_render_view_osmesa PROPERTIES ENVIRONMENT PATHLAB_GL=osmesa TIMEOUT 900 LABELS test_viz_render_view)
+  add_test(NAME screenshot_window_osmesa COMMAND bash -c
+    "out=$(\"$0\" screenshot --scene cornell-smallvcm --panel window --out \"$1\" 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 2 ] && [ \"$(echo \"$out\" | wc -l)\" -eq 1 ] && echo \"$out\" | grep -q 'cannot draw in an OSMesa context'"
+    $<TARGET_FILE:pathlab> ${CMAKE_CURRENT_BINARY_DIR}/screenshot-window-osmesa.png)
+  set_tests_properties(screenshot_window_osmesa PROPERTIES ENVIRONMENT PATHLAB_GL=osmesa TIMEOUT 120)
+endif()
 # Command-line behaviour (exit codes, one-line errors) is tested by a script.
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:pathlab>)
 # The stress suite (assets/scenes/stress) in its short mode: exit 1 when a case fails.

@@ -27,6 +27,16 @@ echo "$out"
 [ "$rc" = 0 ] || bad "pathlab gui --frames exited $rc"
 printf '%s' "$out" | grep -q "^gui: 40 frames" || bad "no frame statistics line"
 "$CHECK" "$tmp/window.png" 1280 720 || bad "window screenshot"
+printf '%s' "$out" | grep -q "over 33 ms" || bad "no frame interval statistics"
+
+# 1b. Incremental drawing: every frame that was drawn only where it changed
+# must equal a full redraw of it, pixel for pixel (app/gui_presenter.h).
+out=$(cd "$tmp" && timeout 300 "${XVFB[@]}" "$PL" gui --size 128x128 --max-length 5 --window-size 1280x720 --frames 120 \
+      --check-drawing 2>&1)
+rc=$?
+echo "$out" | grep "incremental"
+[ "$rc" = 0 ] || bad "gui --check-drawing exited $rc"
+printf '%s' "$out" | grep -Eq "checked on ([3-9]|[1-9][0-9]+) frames: 0 pixels differ" || bad "incremental drawing differs from a full redraw: $out"
 
 # 2. A state file in, the state out on quit.
 cat > "$tmp/lecture.json" <<'JSON'

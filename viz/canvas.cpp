@@ -11,12 +11,14 @@ layout(location = 0) in vec2 aPos;
 layout(location = 1) in vec2 aUv;
 layout(location = 2) in vec4 aColour;
 uniform vec2 uSize;
+uniform vec2 uOrigin;
 out vec2 vUv;
 out vec4 vColour;
 void main() {
     vUv = aUv;
     vColour = aColour;
-    gl_Position = vec4(aPos.x / uSize.x * 2.0 - 1.0, 1.0 - aPos.y / uSize.y * 2.0, 0.0, 1.0);
+    vec2 p = aPos - uOrigin;
+    gl_Position = vec4(p.x / uSize.x * 2.0 - 1.0, 1.0 - p.y / uSize.y * 2.0, 0.0, 1.0);
 }
 )";
 const char* kFragment = R"(#version 330 core
@@ -54,9 +56,10 @@ Canvas::~Canvas() {
     glDeleteTextures(1, &white_);
 }
 
-void Canvas::begin(int width, int height) {
+void Canvas::begin(int width, int height, glm::vec2 origin) {
     width_ = width;
     height_ = height;
+    origin_ = origin;
     vertices_.clear();
     commands_.clear();
     clips_.clear();
@@ -179,6 +182,7 @@ void Canvas::end() {
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     shader_->use();
     glUniform2f(shader_->uniform("uSize"), float(width_), float(height_));
+    glUniform2f(shader_->uniform("uOrigin"), origin_.x, origin_.y);
     glUniform1i(shader_->uniform("uTexture"), 0);
     glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(vao_);
@@ -188,7 +192,7 @@ void Canvas::end() {
         if (c.clipped) {
             glEnable(GL_SCISSOR_TEST);
             // GL scissor counts rows from the bottom.
-            glScissor(int(c.clip.x0), int(float(height_) - c.clip.y1), int(c.clip.width()), int(c.clip.height()));
+            glScissor(int(c.clip.x0 - origin_.x), int(float(height_) - (c.clip.y1 - origin_.y)), int(c.clip.width()), int(c.clip.height()));
         } else {
             glDisable(GL_SCISSOR_TEST);
         }

@@ -27,7 +27,9 @@ public:
     Canvas(const Canvas&) = delete;
     Canvas& operator=(const Canvas&) = delete;
 
-    void begin(int width, int height);
+    // `origin`: the drawing coordinates that land at the framebuffer's top-left
+    // corner (to draw only the visible part of a large panel).
+    void begin(int width, int height, glm::vec2 origin = {0.f, 0.f});
     void end();  // draws into the bound framebuffer (viewport = width x height)
 
     void rect(const Rect& r, const Colour& c);
@@ -67,6 +69,7 @@ private:
     std::unique_ptr<ShaderProgram> shader_;
     GLuint vao_ = 0, vbo_ = 0, white_ = 0;
     int width_ = 0, height_ = 0;
+    glm::vec2 origin_{0.f};
     std::vector<Vertex> vertices_;
     std::vector<Command> commands_;
     std::vector<Rect> clips_;

@@ -61,6 +61,7 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
     GLuint texture() const { return color_; }  // GL convention: row 0 = bottom
+    GLuint id() const { return fbo_; }         // the framebuffer object
     Rgba8Image read() const;                   // row 0 = top
 
 private:

@@ -1,98 +1,80 @@
 #include "headless_context.h"
-#include <epoxy/egl.h>
 #include <epoxy/gl.h>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace pl::viz {
 
-namespace {
+const char* backendName(GlBackend b) { return b == GlBackend::Egl ? "EGL" : "OSMesa"; }
 
-std::string eglError(const char* what) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "%s failed (EGL error 0x%04x)", what, unsigned(eglGetError()));
-    return buf;
+std::optional<GlBackend> requestedGlBackend() {
+    const char* env = std::getenv("PATHLAB_GL");
+    if (!env || !*env) return std::nullopt;
+    const std::string v = env;
+    if (v == "egl") return GlBackend::Egl;
+    if (v == "osmesa") return GlBackend::OSMesa;
+    throw std::runtime_error("PATHLAB_GL='" + v + "': unknown OpenGL backend (use egl or osmesa, or leave it unset)");
 }
 
-// The displays to try, best first: Mesa's surfaceless platform (no X, no
-// GPU device needed), then the first EGL device, then the default display.
-EGLDisplay openDisplay(std::string& platform) {
-    auto getPlatformDisplay =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    const char* clientExt = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    std::string ext = clientExt ? clientExt : "";
-    EGLint major, minor;
-    if (getPlatformDisplay && ext.find("EGL_MESA_platform_surfaceless") != std::string::npos) {
-        EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-        if (d != EGL_NO_DISPLAY && eglInitialize(d, &major, &minor)) {
-            platform = "EGL surfaceless";
-            return d;
-        }
-    }
-    auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-    if (getPlatformDisplay && queryDevices && ext.find("EGL_EXT_platform_device") != std::string::npos) {
-        EGLDeviceEXT devices[4];
-        EGLint n = 0;
-        if (queryDevices(4, devices, &n) && n > 0) {
-            EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[0], nullptr);
-            if (d != EGL_NO_DISPLAY && eglInitialize(d, &major, &minor)) {
-                platform = "EGL device";
-                return d;
-            }
-        }
-    }
-    EGLDisplay d = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-    if (d != EGL_NO_DISPLAY && eglInitialize(d, &major, &minor)) {
-        platform = "EGL default display";
-        return d;
-    }
-    return EGL_NO_DISPLAY;
+namespace {
+
+std::unique_ptr<HeadlessContext::Platform> createPlatform(GlBackend b) {
+    return b == GlBackend::Egl ? detail::createEglPlatform() : detail::createOSMesaPlatform();
+}
+
+std::string contextString(GLenum name) {
+    const GLubyte* s = glGetString(name);
+    return s ? reinterpret_cast<const char*>(s) : "?";
+}
+
+std::string describe(const HeadlessContext::Platform& p) {
+    return p.name() + ", OpenGL " + contextString(GL_VERSION) + ", " + contextString(GL_RENDERER);
 }
 
 }  // namespace
 
+HeadlessContext::HeadlessContext(GlBackend backend) : backend_(backend) {
+    try {
+        platform_ = createPlatform(backend);
+    } catch (const std::exception& e) {
+        throw std::runtime_error(std::string("no headless OpenGL (") + backendName(backend) + " only): " + e.what());
+    }
+    description_ = describe(*platform_);
+}
+
+// EGL first (it is what the GLFW window's Mesa uses too), OSMesa where EGL is
+// missing or fails; PATHLAB_GL picks one without the other.
 HeadlessContext::HeadlessContext() {
-    std::string platform;
-    EGLDisplay display = openDisplay(platform);
-    if (display == EGL_NO_DISPLAY)
-        throw std::runtime_error("no headless OpenGL: no EGL display (install libegl-mesa0 / libgl1-mesa-dri)");
-    if (!eglBindAPI(EGL_OPENGL_API)) {
-        eglTerminate(display);
-        throw std::runtime_error("no headless OpenGL: " + eglError("eglBindAPI(OpenGL)"));
+    if (std::optional<GlBackend> forced = requestedGlBackend()) {
+        backend_ = *forced;
+        try {
+            platform_ = createPlatform(backend_);
+        } catch (const std::exception& e) {
+            throw std::runtime_error(std::string("no headless OpenGL (PATHLAB_GL=") + (backend_ == GlBackend::Egl ? "egl" : "osmesa") +
+                                     "): " + e.what());
+        }
+    } else {
+        std::string eglWhy;
+        try {
+            platform_ = detail::createEglPlatform();
+            backend_ = GlBackend::Egl;
+        } catch (const std::exception& e) {
+            eglWhy = e.what();
+        }
+        if (!platform_) {
+            try {
+                platform_ = detail::createOSMesaPlatform();
+                backend_ = GlBackend::OSMesa;
+            } catch (const std::exception& e) {
+                throw std::runtime_error("no headless OpenGL: EGL: " + eglWhy + "; OSMesa: " + e.what());
+            }
+        }
     }
-    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-    EGLConfig config = nullptr;
-    EGLint count = 0;
-    eglChooseConfig(display, configAttribs, &config, 1, &count);
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-    // Surfaceless contexts need no config (EGL_KHR_no_config_context).
-    EGLContext context = eglCreateContext(display, count > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttribs);
-    if (context == EGL_NO_CONTEXT) {
-        std::string why = eglError("eglCreateContext(OpenGL 3.3 core)");
-        eglTerminate(display);
-        throw std::runtime_error("no headless OpenGL: " + why);
-    }
-    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
-        std::string why = eglError("eglMakeCurrent without a surface");
-        eglDestroyContext(display, context);
-        eglTerminate(display);
-        throw std::runtime_error("no headless OpenGL: " + why);
-    }
-    display_ = display;
-    context_ = context;
-    description_ = platform + ", OpenGL " + reinterpret_cast<const char*>(glGetString(GL_VERSION)) + ", " +
-                   reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    description_ = describe(*platform_);
 }
 
-HeadlessContext::~HeadlessContext() {
-    auto display = static_cast<EGLDisplay>(display_);
-    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    eglDestroyContext(display, static_cast<EGLContext>(context_));
-    // The display stays initialised: EGL displays are shared per process.
-}
+HeadlessContext::~HeadlessContext() = default;
 
-void HeadlessContext::makeCurrent() {
-    eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE, static_cast<EGLContext>(context_));
-}
+void HeadlessContext::makeCurrent() { platform_->makeCurrent(); }
 
 }  // namespace pl::viz

@@ -1,6 +1,8 @@
 #include "tone_map.h"
 #include <algorithm>
 #include <cmath>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include "colormap.h"
 
 namespace pl::viz {
@@ -27,7 +29,7 @@ bool parseDisplayMode(const std::string& name, DisplayMode& out) {
 namespace {
 uint8_t toByte(float v) {
     if (!(v > 0.f)) return 0;  // also NaN
-    return uint8_t(std::lround(std::min(v, 1.f) * 255.f));
+    return uint8_t(double(std::min(v, 1.f) * 255.f) + 0.5);  // = lround for these non-negative values
 }
 
 // The transfer curves tabulated at 4096 intervals and interpolated linearly
@@ -64,8 +66,9 @@ float transfer(float v, DisplayMode mode) {
 }
 }  // namespace
 
-std::array<uint8_t, 4> toneMapPixel(const Rgb& c, const ToneMap& tm) {
-    const float scale = std::exp2(tm.exposure);
+namespace {
+// One pixel, with the exposure already turned into a factor.
+std::array<uint8_t, 4> toneMapScaled(const Rgb& c, float scale, const ToneMap& tm) {
     if (tm.mode == DisplayMode::FalseColour) {
         float L = luminance(c) * scale;
         if (!(L > 0.f)) return {0, 0, 0, 255};
@@ -76,14 +79,23 @@ std::array<uint8_t, 4> toneMapPixel(const Rgb& c, const ToneMap& tm) {
     return {toByte(transfer(c.x * scale, tm.mode)), toByte(transfer(c.y * scale, tm.mode)),
             toByte(transfer(c.z * scale, tm.mode)), 255};
 }
+}  // namespace
 
+std::array<uint8_t, 4> toneMapPixel(const Rgb& c, const ToneMap& tm) { return toneMapScaled(c, std::exp2(tm.exposure), tm); }
+
+// The same pixels as toneMapPixel, rows in parallel (the UI thread tone maps
+// a whole image per snapshot).
 Rgba8Image toneMap(const Image& img, const ToneMap& tm) {
     Rgba8Image out(img.width, img.height);
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            auto p = toneMapPixel(img.at(x, y), tm);
-            std::copy(p.begin(), p.end(), out.at(x, y));
-        }
+    const float scale = std::exp2(tm.exposure);
+    (void)table();  // built once, before the threads read it
+    tbb::parallel_for(tbb::blocked_range<int>(0, img.height, 16), [&](const tbb::blocked_range<int>& rows) {
+        for (int y = rows.begin(); y < rows.end(); ++y)
+            for (int x = 0; x < img.width; ++x) {
+                auto p = toneMapScaled(img.at(x, y), scale, tm);
+                std::copy(p.begin(), p.end(), out.at(x, y));
+            }
+    });
     return out;
 }
 

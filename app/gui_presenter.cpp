@@ -1,0 +1,225 @@
+#include "gui_presenter.h"
+#include <backends/imgui_impl_opengl3.h>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace pl::app {
+
+namespace {
+
+struct Box {
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    bool empty() const { return !(x1 > x0 && y1 > y0); }
+    void add(const ImVec2& p) {
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+    void add(const Box& b) {
+        if (!b.empty()) x0 = std::min(x0, b.x0), y0 = std::min(y0, b.y0), x1 = std::max(x1, b.x1), y1 = std::max(y1, b.y1);
+    }
+    float area() const { return empty() ? 0.f : (x1 - x0) * (y1 - y0); }
+    bool overlaps(const Box& b) const { return !empty() && !b.empty() && x0 <= b.x1 && b.x0 <= x1 && y0 <= b.y1 && b.y0 <= y1; }
+};
+
+Box fromClip(const ImVec4& c) { return {c.x, c.y, c.z, c.w}; }
+
+bool sameVertex(const ImDrawVert& a, const ImDrawVert& b) { return std::memcmp(&a, &b, sizeof(ImDrawVert)) == 0; }
+bool sameClip(const ImVec4& a, const ImVec4& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
+
+// Bounding box of the vertices [from, to) of a list.
+Box vertexBox(const std::vector<ImDrawVert>& v, size_t from, size_t to) {
+    Box b;
+    for (size_t i = from; i < to; ++i) b.add(v[i].pos);
+    return b;
+}
+
+// The changed middle of two sequences: [prefix, size - suffix) in each.
+template <class T, class Eq>
+std::pair<size_t, size_t> changedMiddle(const std::vector<T>& a, const std::vector<T>& b, Eq same) {
+    const size_t n = std::min(a.size(), b.size());
+    size_t p = 0, q = 0;
+    while (p < n && same(a[p], b[p])) ++p;
+    while (q < n - p && same(a[a.size() - 1 - q], b[b.size() - 1 - q])) ++q;
+    return {p, q};
+}
+
+// Damage of one window's draw list between two frames (display coordinates):
+// where its changed vertices were and are, and the triangles whose indices changed.
+Box listDamage(const std::vector<ImDrawVert>& oldV, const std::vector<ImDrawIdx>& oldI, const std::vector<ImDrawVert>& newV,
+               const std::vector<ImDrawIdx>& newI) {
+    Box d;
+    auto [p, q] = changedMiddle(oldV, newV, sameVertex);
+    d.add(vertexBox(oldV, p, oldV.size() - q));
+    d.add(vertexBox(newV, p, newV.size() - q));
+    auto [pi, qi] = changedMiddle(oldI, newI, [](ImDrawIdx x, ImDrawIdx y) { return x == y; });
+    for (size_t i = pi; i < oldI.size() - qi; ++i)
+        if (oldI[i] < oldV.size()) d.add(oldV[oldI[i]].pos);
+    for (size_t i = pi; i < newI.size() - qi; ++i)
+        if (newI[i] < newV.size()) d.add(newV[newI[i]].pos);
+    return d;
+}
+
+}  // namespace
+
+FramePresenter::Result FramePresenter::present(ImDrawData& draw, const std::function<uint64_t(ImTextureID)>& textureVersion,
+                                               bool full) {
+    const float sx = draw.FramebufferScale.x, sy = draw.FramebufferScale.y;
+    const int fw = int(draw.DisplaySize.x * sx), fh = int(draw.DisplaySize.y * sy);
+    Result r;
+    if (fw <= 0 || fh <= 0) return r;
+    if (width_ != fw || height_ != fh) full = true;
+    width_ = fw;
+    height_ = fh;
+    if (probe_) {  // did the back buffer keep the frame drawn through ui_? (Nine rows of it, cheap to read.)
+        probe_ = false;
+        std::vector<uint8_t> back(size_t(fw) * 4), mine(back.size());
+        direct_ = true;
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        for (int k = 0; k < 9 && direct_; ++k) {
+            const int y = (fh - 1) * k / 8;
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glReadBuffer(GL_BACK);
+            glReadPixels(0, y, fw, 1, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+            ui_.bind();
+            glReadPixels(0, y, fw, 1, GL_RGBA, GL_UNSIGNED_BYTE, mine.data());
+            direct_ = back == mine;
+        }
+        if (direct_) full = true;  // the back buffer may round blending differently from ui_
+    }
+
+    // This frame's lists, and the damage against the last frame's.
+    std::vector<List> now;
+    now.reserve(size_t(draw.CmdListsCount));
+    for (int i = 0; i < draw.CmdListsCount; ++i) {
+        const ImDrawList* l = draw.CmdLists[i];
+        List s{l, {l->VtxBuffer.begin(), l->VtxBuffer.end()}, {l->IdxBuffer.begin(), l->IdxBuffer.end()}, {}};
+        for (const ImDrawCmd& c : l->CmdBuffer) s.cmds.push_back({c.ClipRect, c.TextureId, textureVersion(c.TextureId), c.VtxOffset});
+        now.push_back(std::move(s));
+    }
+    std::vector<Box> damage;
+    bool sameOrder = now.size() == last_.size();
+    for (size_t i = 0; sameOrder && i < now.size(); ++i) sameOrder = now[i].owner == last_[i].owner;
+    if (!sameOrder) full = true;
+    if (!full)
+        for (size_t i = 0; i < now.size(); ++i) {
+            const List &a = last_[i], &b = now[i];
+            Box d;
+            const bool sameCmds = a.cmds.size() == b.cmds.size() && std::equal(a.cmds.begin(), a.cmds.end(), b.cmds.begin(),
+                                                                                [](const Cmd& x, const Cmd& y) {
+                                                                                    return sameClip(x.clip, y.clip) && x.texture == y.texture &&
+                                                                                           x.vtxOffset == 0 && y.vtxOffset == 0;
+                                                                                });
+            // A changed structure (or indices relative to vertex offsets, > 64k vertices): all of the window, before and after.
+            if (!sameCmds) {
+                for (const Cmd& c : a.cmds) d.add(fromClip(c.clip));
+                for (const Cmd& c : b.cmds) d.add(fromClip(c.clip));
+            } else {
+                for (size_t c = 0; c < b.cmds.size(); ++c)
+                    if (a.cmds[c].version != b.cmds[c].version) d.add(fromClip(b.cmds[c].clip));
+                Box v = listDamage(a.vtx, a.idx, b.vtx, b.idx);
+                if (!v.empty()) {
+                    // Clip to where the window draws at all.
+                    Box where;
+                    for (const Cmd& c : b.cmds) where.add(fromClip(c.clip));
+                    for (const Cmd& c : a.cmds) where.add(fromClip(c.clip));
+                    v = {std::max(v.x0, where.x0), std::max(v.y0, where.y0), std::min(v.x1, where.x1), std::min(v.y1, where.y1)};
+                    d.add(v);
+                }
+            }
+            if (!d.empty()) damage.push_back(d);
+        }
+    last_ = std::move(now);
+    if (full) damage.assign(1, Box{0.f, 0.f, draw.DisplaySize.x, draw.DisplaySize.y});
+    if (damage.empty()) return r;
+
+    // Whole pixels (antialiased edges reach one pixel out), merged where they overlap.
+    for (Box& b : damage) {
+        b.x0 = std::max(0.f, std::floor(b.x0 * sx) - 2.f), b.y0 = std::max(0.f, std::floor(b.y0 * sy) - 2.f);
+        b.x1 = std::min(float(fw), std::ceil(b.x1 * sx) + 2.f), b.y1 = std::min(float(fh), std::ceil(b.y1 * sy) + 2.f);
+    }
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (size_t i = 0; i < damage.size() && !merged; ++i)
+            for (size_t j = i + 1; j < damage.size() && !merged; ++j)
+                if (damage[i].overlaps(damage[j])) {
+                    damage[i].add(damage[j]);
+                    damage.erase(damage.begin() + std::ptrdiff_t(j));
+                    merged = true;
+                }
+    }
+
+    // Re-draw each damage rectangle: clear it, then every command clipped to it.
+    if (direct_) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, fw, fh);
+    } else {
+        ui_.resize(fw, fh);
+        ui_.bind();
+    }
+    std::vector<ImVec4> saved;
+    for (const Box& b : damage) {
+        if (b.empty()) continue;
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(GLint(b.x0), GLint(float(fh) - b.y1), GLsizei(b.x1 - b.x0), GLsizei(b.y1 - b.y0));
+        glClearColor(0.06f, 0.06f, 0.07f, 1.f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+        saved.clear();
+        // Clip rectangles are in display coordinates: the damage box back from framebuffer pixels.
+        const ImVec4 box(b.x0 / sx + draw.DisplayPos.x, b.y0 / sy + draw.DisplayPos.y, b.x1 / sx + draw.DisplayPos.x,
+                         b.y1 / sy + draw.DisplayPos.y);
+        for (int i = 0; i < draw.CmdListsCount; ++i)
+            for (ImDrawCmd& c : draw.CmdLists[i]->CmdBuffer) {
+                saved.push_back(c.ClipRect);
+                c.ClipRect = ImVec4(std::max(c.ClipRect.x, box.x), std::max(c.ClipRect.y, box.y), std::min(c.ClipRect.z, box.z),
+                                    std::min(c.ClipRect.w, box.w));
+            }
+        ImGui_ImplOpenGL3_RenderDrawData(&draw);
+        size_t k = 0;
+        for (int i = 0; i < draw.CmdListsCount; ++i)
+            for (ImDrawCmd& c : draw.CmdLists[i]->CmdBuffer) c.ClipRect = saved[k++];
+        ++r.rectangles;
+        r.fraction += double(b.area()) / (double(fw) * fh);
+    }
+    r.drawn = true;
+    if (direct_) return r;
+    // To the screen; after the swap, see whether the back buffer keeps it.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ui_.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, fw, fh, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (!probed_) probe_ = probed_ = true;
+    return r;
+}
+
+long FramePresenter::verify(ImDrawData& draw) {
+    const int fw = width_, fh = height_;
+    if (fw <= 0 || fh <= 0) return 0;
+    // The incremental result, then a full redraw into the same kind of target
+    // (formats may round blending differently).
+    viz::Rgba8Image mine, full;
+    if (direct_) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glReadBuffer(GL_BACK);
+        mine = viz::readFramebuffer(fw, fh);
+        glViewport(0, 0, fw, fh);
+        glClearColor(0.06f, 0.06f, 0.07f, 1.f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(&draw);
+        full = viz::readFramebuffer(fw, fh);  // and the back buffer holds the full redraw, equal if all is well
+    } else {
+        mine = ui_.read();
+        check_.resize(fw, fh);
+        check_.bind();
+        glClearColor(0.06f, 0.06f, 0.07f, 1.f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(&draw);
+        full = check_.read();
+    }
+    long differ = 0;
+    for (size_t i = 0; i < mine.pixels.size(); i += 4) differ += std::memcmp(&mine.pixels[i], &full.pixels[i], 4) != 0;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return differ;
+}
+
+}  // namespace pl::app
