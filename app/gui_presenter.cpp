@@ -96,13 +96,36 @@ FramePresenter::Result FramePresenter::present(ImDrawData& draw, const std::func
         for (const ImDrawCmd& c : l->CmdBuffer) s.cmds.push_back({c.ClipRect, c.TextureId, textureVersion(c.TextureId), c.VtxOffset});
         now.push_back(std::move(s));
     }
+    // Windows are matched by their draw list. Ones that appeared or vanished
+    // (tooltips, popups) are damage where they are or were. A window brought
+    // to the front is damage where it was and is: of any two windows whose
+    // order changed, one is out of the increasing sequence kept below.
     std::vector<Box> damage;
-    bool sameOrder = now.size() == last_.size();
-    for (size_t i = 0; sameOrder && i < now.size(); ++i) sameOrder = now[i].owner == last_[i].owner;
-    if (!sameOrder) full = true;
-    if (!full)
-        for (size_t i = 0; i < now.size(); ++i) {
-            const List &a = last_[i], &b = now[i];
+    auto bounds = [](const List& l) {
+        Box clip, v = vertexBox(l.vtx, 0, l.vtx.size());
+        for (const Cmd& c : l.cmds) clip.add(fromClip(c.clip));
+        return Box{std::max(v.x0, clip.x0), std::max(v.y0, clip.y0), std::min(v.x1, clip.x1), std::min(v.y1, clip.y1)};
+    };
+    auto find = [](const std::vector<List>& in, const ImDrawList* owner) {
+        for (size_t i = 0; i < in.size(); ++i)
+            if (in[i].owner == owner) return int(i);
+        return -1;
+    };
+    if (!full) {
+        int previous = -1;  // position in last_ of the previous common list
+        for (const List& b : now) {
+            const int j = find(last_, b.owner);
+            if (j < 0) {
+                damage.push_back(bounds(b));  // appeared
+                continue;
+            }
+            if (j < previous) {  // moved in front of windows it was behind: all of it, before and after
+                damage.push_back(bounds(last_[size_t(j)]));
+                damage.push_back(bounds(b));
+                continue;
+            }
+            previous = j;
+            const List& a = last_[size_t(j)];
             Box d;
             const bool sameCmds = a.cmds.size() == b.cmds.size() && std::equal(a.cmds.begin(), a.cmds.end(), b.cmds.begin(),
                                                                                 [](const Cmd& x, const Cmd& y) {
@@ -111,8 +134,8 @@ FramePresenter::Result FramePresenter::present(ImDrawData& draw, const std::func
                                                                                 });
             // A changed structure (or indices relative to vertex offsets, > 64k vertices): all of the window, before and after.
             if (!sameCmds) {
-                for (const Cmd& c : a.cmds) d.add(fromClip(c.clip));
-                for (const Cmd& c : b.cmds) d.add(fromClip(c.clip));
+                d.add(bounds(a));
+                d.add(bounds(b));
             } else {
                 for (size_t c = 0; c < b.cmds.size(); ++c)
                     if (a.cmds[c].version != b.cmds[c].version) d.add(fromClip(b.cmds[c].clip));
@@ -128,6 +151,9 @@ FramePresenter::Result FramePresenter::present(ImDrawData& draw, const std::func
             }
             if (!d.empty()) damage.push_back(d);
         }
+        for (const List& a : last_)
+            if (find(now, a.owner) < 0) damage.push_back(bounds(a));  // vanished
+    }
     last_ = std::move(now);
     if (full) damage.assign(1, Box{0.f, 0.f, draw.DisplaySize.x, draw.DisplaySize.y});
     if (damage.empty()) return r;

@@ -3,8 +3,8 @@
 // of its own, and each frame re-draws only its damage - the rectangles whose
 // pixels may differ from the last frame's: where a window's vertices or
 // indices changed (old and new positions), where a command's clip rectangle,
-// texture or texture contents changed, or everything when the windows' order
-// changed - then copies the framebuffer to the screen. Where the window's back
+// texture or texture contents changed, where windows appeared, vanished or
+// changed their order - then copies the framebuffer to the screen. Where the window's back
 // buffer keeps its pixels across swaps (Mesa's software GLX does; checked once
 // by reading it back), the damage is drawn straight into it and the copy is
 // saved too. A frame without damage is not drawn at all.

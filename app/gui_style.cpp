@@ -12,6 +12,8 @@ void setupImGuiStyle(float scale) {
     style.FrameRounding = 2.f;
     style.ScaleAllSizes(scale);
     ImGuiIO& io = ImGui::GetIO();
+    // Dragging in a panel orbits, pans or selects; windows move by their title bar only.
+    io.ConfigWindowsMoveFromTitleBarOnly = true;
     io.Fonts->Clear();
     const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
     if (std::filesystem::exists(font) && io.Fonts->AddFontFromFileTTF(font, 15.f * scale)) return;

@@ -136,7 +136,7 @@ int guiCommand(const GuiOptions& o) {
                 ++n;
             }
             double mean() const { return n ? sum / n : 0.0; }
-        } interval, panels, drawing, swapping;
+        } interval, interacting, panels, drawing, swapping;
         int frames = 0, drawn = 0, checked = 0;
         long differing = 0;
         double redrawn = 0;  // sum of the fractions of the window re-drawn
@@ -222,6 +222,7 @@ int guiCommand(const GuiOptions& o) {
             // Frames 1-3 start up (shaders compiled, the back buffer probed); exports and checks are not UI frames.
             if (frames > kWarmUp && !exportPath && !o.checkDrawing) {
                 interval.add(ms(last, now));
+                if (now - lastInput < std::chrono::milliseconds(200)) interacting.add(ms(last, now));
                 if (ms(last, now) > 33.0) ++over33;
             }
             last = now;
@@ -243,6 +244,9 @@ int guiCommand(const GuiOptions& o) {
                         "(mean / max ms): panels %.1f / %.1f, drawing %.1f / %.1f, swap %.1f / %.1f\n",
                         drawn, drawing.n ? 100.0 * redrawn / drawing.n : 0.0, panels.mean(), panels.max, drawing.mean(), drawing.max,
                         swapping.mean(), swapping.max);
+            if (interacting.n > 0)
+                std::printf("gui: %d frames while the user interacted: interval mean %.1f ms, max %.1f ms\n", interacting.n,
+                            interacting.mean(), interacting.max);
             if (o.checkDrawing)
                 std::printf("gui: incremental drawing (%s) checked on %d frames: %ld pixels differ from a full redraw\n",
                             presenter.direct() ? "into the back buffer" : "through a framebuffer", checked, differing);

@@ -7,7 +7,7 @@ PKGS=(
   libtinygltf-dev nlohmann-json3-dev libtinyexr-dev libstb-dev
   libcli11-dev libgtest-dev libbenchmark-dev
   libglfw3-dev libimgui-dev libepoxy-dev libgl-dev libegl-dev libegl1-mesa-dev
-  libosmesa6-dev libgl1-mesa-dri libgbm-dev xvfb xauth
+  libosmesa6-dev libgl1-mesa-dri libgbm-dev xvfb xauth xdotool
   clang-14 libclang-rt-14-dev
 )
 missing=()

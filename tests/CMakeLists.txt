@@ -37,4 +37,7 @@ if(TARGET pathlab_viz)
   target_link_libraries(gui_png_check PRIVATE PkgConfig::STB)
   add_test(NAME gui_window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_window.sh $<TARGET_FILE:pathlab> $<TARGET_FILE:gui_png_check>)
   set_tests_properties(gui_window PROPERTIES TIMEOUT 900)
+  # The window under simulated input (xdotool): incremental drawing = full redraw.
+  add_test(NAME gui_interaction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_interaction.sh $<TARGET_FILE:pathlab>)
+  set_tests_properties(gui_interaction PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
