@@ -10,6 +10,9 @@ ZeroedBuffer::ZeroedBuffer(size_t count) : count_(count), bytes_(count * sizeof(
     void* p = mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p == MAP_FAILED) throw std::bad_alloc();
     data_ = static_cast<float*>(p);
+    // 2 MB pages where the kernel has them: samples land all over the
+    // technique buffers, and 4 KB pages would miss the TLB on most of them.
+    (void)madvise(p, bytes_, MADV_HUGEPAGE);
 }
 
 ZeroedBuffer::~ZeroedBuffer() { release(); }
