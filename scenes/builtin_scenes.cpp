@@ -105,7 +105,8 @@ Scene furnace(float albedo, float emission, float radius, float lensRadius) {
     Scene sc;
     sc.name = "furnace";
     sc.description = "White furnace: the camera inside a closed diffuse sphere (albedo rho) that emits Le everywhere; "
-                     "L = Le (1 - rho^K) / (1 - rho). Every technique has zero variance here; any noise is a pdf bug.";
+                     "L = Le (1 - rho^K) / (1 - rho). Every technique with t >= 2 has zero variance in every pixel "
+                     "(noise there is a pdf bug); light tracing's splats (t = 1) land on random pixels.";
     Sphere s;
     s.center = Vec3(0.f);
     s.radius = radius;

@@ -388,9 +388,10 @@ ClassroomScene furnaceScene() {
     Scene sc = furnace(0.5f, 1.f, 1.f);
     sc.description = "White furnace: the camera at the centre of a closed diffuse sphere (r 1, albedo rho = 0.5) whose "
                      "inside emits Le = 1 everywhere. Closed form: L = Le (1 - rho^K) / (1 - rho) for paths of up to "
-                     "K segments (K = 10: 1.998046875), Le rho^(k-1) for exactly k. Every technique has zero variance "
-                     "here (cos_x cos_y / d^2 = 1/(4 R^2) inside a sphere); any noise is a pdf bug. The built-in "
-                     "'furnace' scene, as a file.";
+                     "K segments (K = 10: 1.998046875), Le rho^(k-1) for exactly k. Every technique with t >= 2 "
+                     "has zero variance in every pixel (cos_x cos_y / d^2 = 1/(4 R^2) inside a sphere): noise there "
+                     "is a pdf bug. Light tracing (t = 1) splats land on random pixels, so its pixels (and BPT's, "
+                     "which weights them in) are noisy. The built-in 'furnace' scene, as a file.";
     const CameraSpec cam = CameraSpec::of(sc.camera);
     return finish("furnace.gltf", std::move(sc), cam);
 }

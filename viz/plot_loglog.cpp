@@ -95,24 +95,33 @@ void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) 
     c.text(area.x0 + 8 * k, r.y0 - th - 4 * k, plot.yLabel, s, ink);
     c.text(r.x0 + (r.width() - Canvas::textWidth(plot.xLabel, s)) * 0.5f, r.y1 + th + 12 * k, plot.xLabel, s, ink);
 
-    // Grid: minor lines at 2..9 of each decade, major ones at the decades, with labels.
-    for (int e = int(rx.lo); e < int(rx.hi); ++e)
-        for (int m = 2; m <= 9; ++m) {
-            float x = X(m * std::pow(10.0, e));
-            c.line({x, r.y0}, {x, r.y1}, 1.f, minor);
-        }
-    for (int e = int(ry.lo); e < int(ry.hi); ++e)
-        for (int m = 2; m <= 9; ++m) {
-            float y = Y(m * std::pow(10.0, e));
-            c.line({r.x0, y}, {r.x1, y}, 1.f, minor);
-        }
+    // Grid: minor lines at 2..9 of each decade (where decades are wide enough),
+    // major ones at the decades, labelled every `step` decades so that labels
+    // never overlap (a curve at float rounding spans many decades).
+    const float decadeW = r.width() / float(rx.hi - rx.lo), decadeH = r.height() / float(ry.hi - ry.lo);
+    const int stepX = std::max(1, int(std::ceil(Canvas::textWidth("1e-10", s) * 1.3f / decadeW)));
+    const int stepY = std::max(1, int(std::ceil(th * 1.6f / decadeH)));
+    if (decadeW > 24 * k)
+        for (int e = int(rx.lo); e < int(rx.hi); ++e)
+            for (int m = 2; m <= 9; ++m) {
+                float x = X(m * std::pow(10.0, e));
+                c.line({x, r.y0}, {x, r.y1}, 1.f, minor);
+            }
+    if (decadeH > 24 * k)
+        for (int e = int(ry.lo); e < int(ry.hi); ++e)
+            for (int m = 2; m <= 9; ++m) {
+                float y = Y(m * std::pow(10.0, e));
+                c.line({r.x0, y}, {r.x1, y}, 1.f, minor);
+            }
     for (int e = int(rx.lo); e <= int(rx.hi); ++e) {
+        if ((e - int(rx.lo)) % stepX != 0) continue;
         float x = X(std::pow(10.0, e));
         c.line({x, r.y0}, {x, r.y1}, 1.f, grid);
         const std::string l = decadeLabel(e);
         c.text(x - Canvas::textWidth(l, s) * 0.5f, r.y1 + 5 * k, l, s, ink);
     }
     for (int e = int(ry.lo); e <= int(ry.hi); ++e) {
+        if ((e - int(ry.lo)) % stepY != 0) continue;
         float y = Y(std::pow(10.0, e));
         c.line({r.x0, y}, {r.x1, y}, 1.f, grid);
         const std::string l = decadeLabel(e);
