@@ -185,9 +185,12 @@ std::string GuiApp::saveStateFile(const std::string& path) {
 
 void GuiApp::applySettings(const RenderSettings& s) {
     try {
-        if (st_.reference == "analytic" && s.maxLength != st_.settings.maxLength)  // the closed form depends on K
-            session_->setReference(makeReference("analytic", *scene_, st_.scene, s.maxLength));
+        // The closed form depends on K: a new one, after the restart, keeping the earlier curves.
+        std::shared_ptr<const ReferenceImages> ref;
+        if (st_.reference == "analytic" && s.maxLength != st_.settings.maxLength)
+            ref = makeReference("analytic", *scene_, st_.scene, s.maxLength);
         session_->setSettings(s);
+        if (ref) session_->setReference(ref, true);
         st_.settings = s;
         techniquesField_ = s.techniques;
         record_.reset();
@@ -310,9 +313,13 @@ void GuiApp::update(bool spreadOverFrames) {
     // request, restart); other snapshots carry the previous ones along. A new
     // image and new thumbnails in the same snapshot are shown one frame apart
     // (software OpenGL: each costs a good part of a frame), a new tone map at once.
-    const bool deferred = spreadOverFrames && imageShown && !toneMapDirty_;
-    if (!deferred && (toneMapDirty_ || s.techniqueSpp != shownTechniqueSpp_ || s.stats.generation != shownTechniqueGeneration_ ||
-                      !(s.request == shownRequest_))) {
+    // At most one frame in a row: fast iterations bring a new image every frame.
+    const bool deferred = spreadOverFrames && imageShown && !toneMapDirty_ && !deferredLast_;
+    deferredLast_ = false;
+    const bool techniquesChanged = toneMapDirty_ || s.techniqueSpp != shownTechniqueSpp_ ||
+                                   s.stats.generation != shownTechniqueGeneration_ || !(s.request == shownRequest_);
+    if (deferred && techniquesChanged) deferredLast_ = true;
+    if (!deferred && techniquesChanged) {
         grid_.update(s.thumbnails, st_.toneMap);
         if (s.large) {
             if (s.large->kind == Film::TechniqueImage::Weight) largeView_.show(viz::weightColours(s.large->image));
@@ -387,8 +394,10 @@ void GuiApp::layoutGrid() {
 }
 
 void GuiApp::drawGridInto(viz::Canvas& c) {
+    // The spp of the thumbnails shown (they may lag the snapshot by a frame).
+    const uint64_t spp = shownTechniqueSpp_ == ~0ull ? snap_->techniqueSpp : shownTechniqueSpp_;
     std::string title = std::string("techniques (s,t): ") + viz::techniqueImageName(st_.gridKind) + " images, " +
-                        std::to_string(snap_->techniqueSpp) + " spp";
+                        std::to_string(spp) + " spp";
     grid_.draw(c, gridLayout_, uiPlan(), st_.gridKind, title, hovered_);
 }
 

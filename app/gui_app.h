@@ -107,6 +107,7 @@ private:
     uint64_t shownTechniqueGeneration_ = ~0ull;
     TechniqueImageRequest shownRequest_;
     bool toneMapDirty_ = true;
+    bool deferredLast_ = false;  // the thumbnails waited for a new image last frame
     uint64_t imageVersion_ = 0, techniqueVersion_ = 0;  // +1 whenever the image / technique images are uploaded again
     // What each window's framebuffer shows; redrawn only when this changes (software GL is slow).
     std::string renderKey_, sceneKey_, gridKey_, largeKey_, errorKey_;

@@ -2,6 +2,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <cstring>
 
 namespace pl::app {
@@ -44,19 +45,50 @@ std::pair<size_t, size_t> changedMiddle(const std::vector<T>& a, const std::vect
 }
 
 // Damage of one window's draw list between two frames (display coordinates):
-// where its changed vertices were and are, and the triangles whose indices changed.
+// every triangle, in either frame, that uses a changed vertex or sits in the
+// changed range of the index buffer (whole triangles: a triangle with one
+// changed corner changes pixels beyond that corner).
 Box listDamage(const std::vector<ImDrawVert>& oldV, const std::vector<ImDrawIdx>& oldI, const std::vector<ImDrawVert>& newV,
                const std::vector<ImDrawIdx>& newI) {
-    Box d;
     auto [p, q] = changedMiddle(oldV, newV, sameVertex);
-    d.add(vertexBox(oldV, p, oldV.size() - q));
-    d.add(vertexBox(newV, p, newV.size() - q));
     auto [pi, qi] = changedMiddle(oldI, newI, [](ImDrawIdx x, ImDrawIdx y) { return x == y; });
-    for (size_t i = pi; i < oldI.size() - qi; ++i)
-        if (oldI[i] < oldV.size()) d.add(oldV[oldI[i]].pos);
-    for (size_t i = pi; i < newI.size() - qi; ++i)
-        if (newI[i] < newV.size()) d.add(newV[newI[i]].pos);
+    Box d;
+    auto triangles = [&](const std::vector<ImDrawVert>& v, const std::vector<ImDrawIdx>& idx, size_t vEnd, size_t iEnd) {
+        const size_t i0 = pi / 3 * 3;  // the changed index range, rounded out to whole triangles
+        for (size_t t = 0; t + 2 < idx.size(); t += 3) {
+            bool changed = t + 3 > i0 && t < iEnd;
+            for (int k = 0; k < 3 && !changed; ++k) changed = idx[t + k] >= p && idx[t + k] < vEnd;
+            if (!changed) continue;
+            for (int k = 0; k < 3; ++k)
+                if (idx[t + k] < v.size()) d.add(v[idx[t + k]].pos);
+        }
+    };
+    triangles(oldV, oldI, oldV.size() - q, oldI.size() - qi);
+    triangles(newV, newI, newV.size() - q, newI.size() - qi);
     return d;
+}
+
+// Pixels [x0, x1) x [y0, y1) of the framebuffer, rows counted from the top.
+struct Pixels {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+
+// The scissor the Dear ImGui OpenGL 3 backend (1.86) sets for a clip
+// rectangle: glScissor((int)min.x, (int)(fb_height - max.y), (int)(max.x - min.x), (int)(max.y - min.y)).
+Pixels backendScissor(const ImVec4& c, ImVec2 off, ImVec2 scale, int fh) {
+    const ImVec2 mn((c.x - off.x) * scale.x, (c.y - off.y) * scale.y), mx((c.z - off.x) * scale.x, (c.w - off.y) * scale.y);
+    if (mx.x <= mn.x || mx.y <= mn.y) return {};
+    const int x = int(mn.x), w = int(mx.x - mn.x), yGl = int(float(fh) - mx.y), h = int(mx.y - mn.y);
+    return {x, fh - yGl - h, x + w, fh - yGl};
+}
+
+// A clip rectangle for which that backend sets exactly the scissor `p`
+// (the quarter pixels keep the truncations on the right side of each integer).
+ImVec4 clipFor(const Pixels& p, ImVec2 off, ImVec2 scale) {
+    if (p.empty()) return ImVec4(0, 0, 0, 0);
+    return ImVec4((float(p.x0) + 0.25f) / scale.x + off.x, (float(p.y0) - 0.5f) / scale.y + off.y,
+                  (float(p.x1) + 0.5f) / scale.x + off.x, (float(p.y1) - 0.25f) / scale.y + off.y);
 }
 
 }  // namespace
@@ -67,9 +99,16 @@ FramePresenter::Result FramePresenter::present(ImDrawData& draw, const std::func
     const int fw = int(draw.DisplaySize.x * sx), fh = int(draw.DisplaySize.y * sy);
     Result r;
     if (fw <= 0 || fh <= 0) return r;
-    if (width_ != fw || height_ != fh) full = true;
+    if (width_ != fw || height_ != fh) {  // new buffers: draw everything, and probe them again
+        full = true;
+        direct_ = probed_ = false;
+    }
     width_ = fw;
     height_ = fh;
+    // Drawing into the back buffer trusts it to keep the last frame; a full
+    // redraw now and then repairs the window should a driver stop doing so.
+    const auto now = std::chrono::steady_clock::now();
+    if (direct_ && now - lastFull_ > std::chrono::seconds(2)) full = true;
     if (probe_) {  // did the back buffer keep the frame drawn through ui_? (Nine rows of it, cheap to read.)
         probe_ = false;
         std::vector<uint8_t> back(size_t(fw) * 4), mine(back.size());
@@ -88,13 +127,13 @@ FramePresenter::Result FramePresenter::present(ImDrawData& draw, const std::func
     }
 
     // This frame's lists, and the damage against the last frame's.
-    std::vector<List> now;
-    now.reserve(size_t(draw.CmdListsCount));
+    std::vector<List> lists;
+    lists.reserve(size_t(draw.CmdListsCount));
     for (int i = 0; i < draw.CmdListsCount; ++i) {
         const ImDrawList* l = draw.CmdLists[i];
         List s{l, {l->VtxBuffer.begin(), l->VtxBuffer.end()}, {l->IdxBuffer.begin(), l->IdxBuffer.end()}, {}};
         for (const ImDrawCmd& c : l->CmdBuffer) s.cmds.push_back({c.ClipRect, c.TextureId, textureVersion(c.TextureId), c.VtxOffset});
-        now.push_back(std::move(s));
+        lists.push_back(std::move(s));
     }
     // Windows are matched by their draw list. Ones that appeared or vanished
     // (tooltips, popups) are damage where they are or were. A window brought
@@ -113,7 +152,7 @@ FramePresenter::Result FramePresenter::present(ImDrawData& draw, const std::func
     };
     if (!full) {
         int previous = -1;  // position in last_ of the previous common list
-        for (const List& b : now) {
+        for (const List& b : lists) {
             const int j = find(last_, b.owner);
             if (j < 0) {
                 damage.push_back(bounds(b));  // appeared
@@ -152,16 +191,21 @@ FramePresenter::Result FramePresenter::present(ImDrawData& draw, const std::func
             if (!d.empty()) damage.push_back(d);
         }
         for (const List& a : last_)
-            if (find(now, a.owner) < 0) damage.push_back(bounds(a));  // vanished
+            if (find(lists, a.owner) < 0) damage.push_back(bounds(a));  // vanished
     }
-    last_ = std::move(now);
-    if (full) damage.assign(1, Box{0.f, 0.f, draw.DisplaySize.x, draw.DisplaySize.y});
+    last_ = std::move(lists);
+    if (full) {
+        damage.assign(1, Box{draw.DisplayPos.x, draw.DisplayPos.y, draw.DisplayPos.x + draw.DisplaySize.x,
+                             draw.DisplayPos.y + draw.DisplaySize.y});
+        lastFull_ = now;
+    }
     if (damage.empty()) return r;
 
     // Whole pixels (antialiased edges reach one pixel out), merged where they overlap.
+    const ImVec2 dp = draw.DisplayPos;
     for (Box& b : damage) {
-        b.x0 = std::max(0.f, std::floor(b.x0 * sx) - 2.f), b.y0 = std::max(0.f, std::floor(b.y0 * sy) - 2.f);
-        b.x1 = std::min(float(fw), std::ceil(b.x1 * sx) + 2.f), b.y1 = std::min(float(fh), std::ceil(b.y1 * sy) + 2.f);
+        b.x0 = std::max(0.f, std::floor((b.x0 - dp.x) * sx) - 2.f), b.y0 = std::max(0.f, std::floor((b.y0 - dp.y) * sy) - 2.f);
+        b.x1 = std::min(float(fw), std::ceil((b.x1 - dp.x) * sx) + 2.f), b.y1 = std::min(float(fh), std::ceil((b.y1 - dp.y) * sy) + 2.f);
     }
     for (bool merged = true; merged;) {
         merged = false;
@@ -191,14 +235,14 @@ FramePresenter::Result FramePresenter::present(ImDrawData& draw, const std::func
         glClear(GL_COLOR_BUFFER_BIT);
         glDisable(GL_SCISSOR_TEST);
         saved.clear();
-        // Clip rectangles are in display coordinates: the damage box back from framebuffer pixels.
-        const ImVec4 box(b.x0 / sx + draw.DisplayPos.x, b.y0 / sy + draw.DisplayPos.y, b.x1 / sx + draw.DisplayPos.x,
-                         b.y1 / sy + draw.DisplayPos.y);
+        // Each command draws exactly the pixels of its full-redraw scissor that lie in the box.
+        const Pixels box{int(b.x0), int(b.y0), int(b.x1), int(b.y1)};
         for (int i = 0; i < draw.CmdListsCount; ++i)
             for (ImDrawCmd& c : draw.CmdLists[i]->CmdBuffer) {
                 saved.push_back(c.ClipRect);
-                c.ClipRect = ImVec4(std::max(c.ClipRect.x, box.x), std::max(c.ClipRect.y, box.y), std::min(c.ClipRect.z, box.z),
-                                    std::min(c.ClipRect.w, box.w));
+                const Pixels full = backendScissor(c.ClipRect, draw.DisplayPos, draw.FramebufferScale, fh);
+                const Pixels cut{std::max(full.x0, box.x0), std::max(full.y0, box.y0), std::min(full.x1, box.x1), std::min(full.y1, box.y1)};
+                c.ClipRect = clipFor(cut, draw.DisplayPos, draw.FramebufferScale);
             }
         ImGui_ImplOpenGL3_RenderDrawData(&draw);
         size_t k = 0;

@@ -9,6 +9,7 @@
 // by reading it back), the damage is drawn straight into it and the copy is
 // saved too. A frame without damage is not drawn at all.
 #pragma once
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -54,6 +55,7 @@ private:
     bool probed_ = false;
     bool probe_ = false;   // the next frame checks whether the back buffer kept the last one
     bool direct_ = false;  // it does: draw into the back buffer
+    std::chrono::steady_clock::time_point lastFull_;
 };
 
 }  // namespace pl::app

@@ -176,7 +176,7 @@ int guiCommand(const GuiOptions& o) {
             // OpenGL spends most of a frame rasterising the window.
             FramePresenter::Result shown = presenter.present(
                 *ImGui::GetDrawData(), [&](ImTextureID t) { return app->textureVersion(unsigned(reinterpret_cast<uintptr_t>(t))); },
-                exposed);
+                exposed || exportPath.has_value());  // an export reads the whole back buffer
             const auto t2 = Clock::now();
             if (shown.drawn && o.checkDrawing) {
                 differing += presenter.verify(*ImGui::GetDrawData());

@@ -434,7 +434,7 @@ void GuiApp::gridWindow() {
                         st_.settings.techniques.c_str(),
                         int(st_.settings.algorithm), K, int(st_.gridKind), hovered_ ? hovered_->s : -1,
                         hovered_ ? hovered_->t : -1, gridLayout_.width * 100000 + gridLayout_.height,
-                        (unsigned long long)snap_->techniqueSpp, vx0, vy0, vx1, vy1);
+                        (unsigned long long)shownTechniqueSpp_, vx0, vy0, vx1, vy1);
     if (vx1 > vx0 && vy1 > vy0) {
         if (k != gridKey_) {
             gridFb_.resize(vx1 - vx0, vy1 - vy0);

@@ -2,10 +2,10 @@
 // observed oneTBB arena (the render's workers) gets nice value kNice, and
 // nice 0 again when it leaves (oneTBB workers are shared with other arenas,
 // e.g. Embree's BVH builds; without privileges the way back may be refused).
-// Linux gives a nice-0 thread 1024/110 = 9.3 times the CPU share of a nice-10
-// one, so the UI's frames (with software OpenGL, three busy threads) hardly
-// wait for the renderer, while other programs still leave it some time; the
-// idle-only policy SCHED_IDLE would stop the render whenever anything else runs.
+// Linux gives a nice-0 thread 1024/15 = 68 times the CPU share of a nice-19
+// one, so the UI's frames (with software OpenGL, three busy threads) do not
+// wait for the renderer, which still gets every cycle the UI leaves (the
+// idle-only policy SCHED_IDLE would stop it whenever anything else runs).
 #pragma once
 #include <tbb/task_arena.h>
 #include <tbb/task_scheduler_observer.h>

@@ -112,7 +112,7 @@ void RenderSession::requestTechniqueImages(const TechniqueImageRequest& request)
     wake_.notify_all();
 }
 
-void RenderSession::setReference(std::shared_ptr<const ReferenceImages> reference) {
+void RenderSession::setReference(std::shared_ptr<const ReferenceImages> reference, bool keepHistory) {
     {
         std::lock_guard lk(mutex_);
         const Scene* scene = pendingScene_ ? pendingScene_.get() : scene_.get();
@@ -122,6 +122,7 @@ void RenderSession::setReference(std::shared_ptr<const ReferenceImages> referenc
                                         "x" + std::to_string(reference->image.height) + " but the render is " +
                                         std::to_string(scene->camera.width()) + "x" + std::to_string(scene->camera.height()));
         reference_ = std::move(reference);
+        keepHistory_ = referenceChanged_ ? keepHistory_ && keepHistory : keepHistory;  // two changes in a row: both must keep
         referenceChanged_ = true;
         ++commands_;
     }
@@ -219,11 +220,10 @@ void RenderSession::publish(bool withTechniques) {
     {
         std::lock_guard lk(mutex_);
         reference = reference_;
-        if (referenceChanged_ || clearHistory_) {  // a new reference: the old curves measured something else
+        if ((referenceChanged_ && !keepHistory_) || clearHistory_)  // a new reference: the old curves measured something else
             history_ = std::make_shared<std::vector<ErrorCurve>>();
-            if (referenceChanged_) curve_ = {};
-            referenceChanged_ = clearHistory_ = false;
-        }
+        if (referenceChanged_) curve_ = {};  // its points so far were against the old reference
+        referenceChanged_ = keepHistory_ = clearHistory_ = false;
         request = request_;
         requestChanged_ = false;
         snap->commands = commands_;
@@ -321,9 +321,10 @@ void RenderSession::measureError(SessionSnapshot& snap, const std::shared_ptr<co
 }
 
 // At a restart: the running configuration's curve joins the earlier ones
-// (a new scene starts afresh: its errors are not comparable).
-void RenderSession::archiveCurve(bool sceneChanged) {
-    auto h = std::make_shared<std::vector<ErrorCurve>>(sceneChanged ? std::vector<ErrorCurve>{} : *history_);
+// (a new scene starts afresh: its errors are not comparable). `clearFirst`:
+// "clear earlier curves" was asked for before the restart.
+void RenderSession::archiveCurve(bool sceneChanged, bool clearFirst) {
+    auto h = std::make_shared<std::vector<ErrorCurve>>(sceneChanged || clearFirst ? std::vector<ErrorCurve>{} : *history_);
     if (!sceneChanged && curve_.points.size() >= 2) h->push_back(curve_);
     if (h->size() > kErrorHistory) h->erase(h->begin(), h->begin() + std::ptrdiff_t(h->size() - kErrorHistory));
     history_ = std::move(h);
@@ -343,9 +344,10 @@ void RenderSession::run() {
             auto scene = pendingScene_;
             RenderSettings settings = pendingSettings_;
             auto old = std::move(renderer_);
-            const bool sceneChanged = scene != scene_;
+            const bool sceneChanged = scene != scene_, clear = clearHistory_;
+            clearHistory_ = false;
             lk.unlock();
-            archiveCurve(sceneChanged);
+            archiveCurve(sceneChanged, clear);
             old.reset();  // free the old technique buffers before allocating new ones
             std::unique_ptr<ProgressiveRenderer> r;
             std::string error;
@@ -372,8 +374,10 @@ void RenderSession::run() {
             resetRequested_ = false;
             if (renderer_) renderer_->reset();
             ++generation_;
+            const bool clear = clearHistory_;
+            clearHistory_ = false;
             lk.unlock();
-            archiveCurve(false);
+            archiveCurve(false, clear);
             publish(true);
             lk.lock();
             continue;

@@ -75,8 +75,8 @@ struct SessionSnapshot {
 
 class RenderSession {
 public:
-    // `background`: the render threads yield to the UI's (nice 10,
-    // background_priority.h), so that its frames hardly wait for them.
+    // `background`: the render threads yield to the UI's (nice 19,
+    // background_priority.h), so that its frames do not wait for them.
     explicit RenderSession(int threads = 0, bool background = false);
     ~RenderSession();
     RenderSession(const RenderSession&) = delete;
@@ -92,9 +92,11 @@ public:
     void setTarget(int spp, double seconds);  // 0 = no limit; rendering stops when one is reached
     void requestTechniqueImages(const TechniqueImageRequest& request);
     // Measure the error of every published image against this reference
-    // (nullptr: stop). Starts a new set of curves. Throws
-    // std::invalid_argument when its size differs from the scene's image.
-    void setReference(std::shared_ptr<const ReferenceImages> reference);
+    // (nullptr: stop). Starts a new set of curves, unless `keepHistory` (the
+    // same reference for another max length); the running curve starts
+    // again either way. Throws std::invalid_argument when its size differs
+    // from the scene's image.
+    void setReference(std::shared_ptr<const ReferenceImages> reference, bool keepHistory = false);
     // Forget the curves of earlier configurations (the running one goes on).
     void clearErrorHistory();
     // Curves of this many earlier configurations are kept (the oldest goes first).
@@ -123,7 +125,7 @@ private:
     bool idleLocked() const;
     void publish(bool withTechniques);
     void cancelLocked();
-    void archiveCurve(bool sceneChanged);
+    void archiveCurve(bool sceneChanged, bool clearFirst);
     void measureError(SessionSnapshot& snap, const std::shared_ptr<const ReferenceImages>& ref);
 
     const int threads_;
@@ -140,7 +142,7 @@ private:
     double targetSeconds_ = 0;
     TechniqueImageRequest request_;
     std::shared_ptr<const ReferenceImages> reference_;
-    bool referenceChanged_ = false, clearHistory_ = false;
+    bool referenceChanged_ = false, keepHistory_ = false, clearHistory_ = false;
     // Render-thread state; the pointers change only under mutex_.
     std::shared_ptr<const Scene> scene_;
     RenderSettings settings_;

@@ -204,3 +204,31 @@ TEST(ErrorCurve, ReferenceLoaderErrorsNameTheProblem) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/ref.exr"), std::string::npos) << e.what();
     }
 }
+
+TEST(ErrorCurve, ANewLengthsReferenceCanKeepTheCurves) {
+    auto scene = furnace(24);
+    RenderSession session(2);
+    session.setScene(scene, settings(Algorithm::BPT, 6));
+    session.setReference(analytic(*scene, 6));
+    renderTo(session, 8);
+    // The GUI's order when K changes with the closed form: settings, then the reference for the new K.
+    session.setSettings(settings(Algorithm::BPT, 4));
+    session.setReference(analytic(*scene, 4), true);
+    auto snap = renderTo(session, 8);
+    ASSERT_EQ(snap->errorHistory->size(), 1u);
+    EXPECT_EQ(snap->errorHistory->front().settings.maxLength, 6);
+    EXPECT_TRUE(snap->referenceNote.empty()) << snap->referenceNote;  // measured against the K = 4 closed form
+    ASSERT_FALSE(snap->errorCurve.points.empty());
+    EXPECT_EQ(snap->errorCurve.points.back().error.relMse, errorMetrics(snap->image, snap->reference->image).relMse);
+    // "Clear earlier curves", then a restart: the curve running at the click is kept.
+    session.clearErrorHistory();
+    session.setSettings(settings(Algorithm::PT, 4));
+    snap = renderTo(session, 8);
+    ASSERT_EQ(snap->errorHistory->size(), 1u);
+    EXPECT_EQ(snap->errorHistory->front().label, "bpt:power");
+    EXPECT_EQ(snap->errorHistory->front().settings.maxLength, 4);
+    // A different reference without keepHistory: the curves start afresh.
+    session.setReference(analytic(*scene, 4));
+    snap = renderTo(session, 9);
+    EXPECT_TRUE(snap->errorHistory->empty());
+}

@@ -192,7 +192,8 @@ void Canvas::end() {
         if (c.clipped) {
             glEnable(GL_SCISSOR_TEST);
             // GL scissor counts rows from the bottom.
-            glScissor(int(c.clip.x0 - origin_.x), int(float(height_) - (c.clip.y1 - origin_.y)), int(c.clip.width()), int(c.clip.height()));
+            glScissor(int(std::floor(c.clip.x0 - origin_.x)), int(std::floor(float(height_) - (c.clip.y1 - origin_.y))),
+                      int(c.clip.width()), int(c.clip.height()));
         } else {
             glDisable(GL_SCISSOR_TEST);
         }

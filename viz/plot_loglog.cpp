@@ -99,8 +99,8 @@ void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) 
     // major ones at the decades, labelled every `step` decades so that labels
     // never overlap (a curve at float rounding spans many decades).
     const float decadeW = r.width() / float(rx.hi - rx.lo), decadeH = r.height() / float(ry.hi - ry.lo);
-    const int stepX = std::max(1, int(std::ceil(Canvas::textWidth("1e-10", s) * 1.3f / decadeW)));
-    const int stepY = std::max(1, int(std::ceil(th * 1.6f / decadeH)));
+    const int stepX = decadeW > 0 ? std::max(1, int(std::ceil(Canvas::textWidth("1e-10", s) * 1.3f / decadeW))) : 1000;
+    const int stepY = decadeH > 0 ? std::max(1, int(std::ceil(th * 1.6f / decadeH))) : 1000;
     if (decadeW > 24 * k)
         for (int e = int(rx.lo); e < int(rx.hi); ++e)
             for (int m = 2; m <= 9; ++m) {
