@@ -248,7 +248,6 @@ FramePresenter::Result FramePresenter::present(ImDrawData& draw, const std::func
         size_t k = 0;
         for (int i = 0; i < draw.CmdListsCount; ++i)
             for (ImDrawCmd& c : draw.CmdLists[i]->CmdBuffer) c.ClipRect = saved[k++];
-        ++r.rectangles;
         r.fraction += double(b.area()) / (double(fw) * fh);
     }
     r.drawn = true;

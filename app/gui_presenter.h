@@ -22,7 +22,6 @@ class FramePresenter {
 public:
     struct Result {
         bool drawn = false;      // anything was re-drawn
-        int rectangles = 0;      // damage rectangles drawn
         double fraction = 0;     // of the window's pixels
     };
     // `textureVersion`: what a texture shows now (a panel framebuffer's key),
