@@ -9,7 +9,7 @@
 //   - the error: against the closed form (analysis/analytic_reference.h),
 //     or the agreement of the independent algorithms with each other.
 // Error test, per block of 4x4 pixels (RGB averaged): z = (a - b) / sqrt(se_a^2 +
-// se_b^2 + (f b)^2) with the standard errors of the block means over
+// se_b^2 + (f b)^2) (each configuration its own seed, so a and b are independent) with the standard errors of the block means over
 // iterations (sample_audit.h; the closed form has se 0) and a relative
 // floor f for float rounding (1e-4; 1e-3 where the case says why); it
 // passes when the mean z^2 over blocks is <= 2 (1 for a correct estimator
@@ -89,6 +89,9 @@ std::vector<StressCase> stressCases() {
         c.closedForm = closed;
         c.spp = spp;
         c.configs = std::move(cfgs);
+        // Independent random numbers per configuration: with one seed PT and BPT would share
+        // their eye subpaths, and the agreement test would be looser than its z says.
+        for (size_t i = 0; i < c.configs.size(); ++i) c.configs[i].settings.seed = 1234 + 7919 * uint64_t(i);
         cs.push_back(std::move(c));
         return &cs.back();
     };

@@ -57,12 +57,12 @@ std::vector<X> fullPath(const PathRecord& rec, const TechniqueRecord& tr) {
 double bsdfDensity(const Scene& sc, bool rr, const X& a, const X& b, const X& c, TransportMode mode) {
     const Material& m = sc.materials[b.material];
     Vec3 wFix = glm::normalize(a.p - b.p);
-    if (a.infinite) wFix = glm::normalize(a.p - b.p);
+    if (a.infinite) wFix = -a.n;  // x0 at infinity: its direction of travel is its normal
     Bsdf bsdf(m, m.diffuse, b.n, b.ns, wFix, mode);
     if (!bsdf.valid()) return 0.0;
     Vec3 d = c.p - b.p;
     double dist2 = glm::dot(d, d);
-    Vec3 w = glm::normalize(d);
+    Vec3 w = c.infinite ? -c.n : glm::normalize(d);
     double pdfW;
     if (m.type == MaterialType::Mirror) {
         pdfW = 1.0;
@@ -101,7 +101,7 @@ void recompute(const Scene& sc, bool rr, const std::vector<X>& x, std::vector<do
     // x1 from x0: emission direction density.
     {
         Vec3 d = x[1].p - x[0].p;
-        Vec3 w = glm::normalize(d);
+        Vec3 w = x[0].infinite ? x[0].n : glm::normalize(d);
         double pw = 0;
         if (L.type == LightType::Triangle)
             pw = std::max(0.f, glm::dot(L.normal, w)) * kInvPi;
@@ -113,6 +113,8 @@ void recompute(const Scene& sc, bool rr, const std::vector<X>& x, std::vector<do
         double cosv = std::abs(glm::dot(n1, w));
         if (x[1].camera && cam.isPinhole())
             pL[1] = 0;
+        else if (!L.isFinite())  // a sun or the environment: emitted from a disk of the bounding radius R
+            pL[1] = cosv / (kPi * double(sc.bounds().radius) * sc.bounds().radius);
         else
             pL[1] = pw * cosv / glm::dot(d, d);
     }
@@ -127,7 +129,7 @@ void recompute(const Scene& sc, bool rr, const std::vector<X>& x, std::vector<do
     pE[k] = cam.lensPdfA();
     {
         Vec3 d = x[k - 1].p - x[k].p;
-        Vec3 w = glm::normalize(d);
+        Vec3 w = x[k - 1].infinite ? -x[k - 1].n : glm::normalize(d);
         float cosCam = glm::dot(w, cam.forward());
         double pw = cam.pdfDirW(cosCam);
         pE[k - 1] = x[k - 1].infinite ? pw : pw * std::abs(glm::dot(x[k - 1].n, w)) / glm::dot(d, d);
@@ -245,3 +247,10 @@ INSTANTIATE_TEST_SUITE_P(Cornell, MisIdentities,
                                                               "point-over-plane", "furnace", "furnace:lens=0.1"),
                                             ::testing::Values(MisHeuristic::Balance, MisHeuristic::Power,
                                                               MisHeuristic::Uniform)));
+// The classroom scenes with the other light types and specular surfaces: a sun
+// and glass (cornell-smallvcm-0), a constant environment (-3), outward sphere
+// lights and sharp Phong lobes (veach-mis), a glass caustic (caustic).
+INSTANTIATE_TEST_SUITE_P(
+    Classroom, MisIdentities,
+    ::testing::Combine(::testing::Values("cornell-smallvcm-0", "cornell-smallvcm-3", "veach-mis", "caustic"),
+                       ::testing::Values(MisHeuristic::Balance, MisHeuristic::Power, MisHeuristic::Uniform)));
