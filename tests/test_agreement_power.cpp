@@ -147,7 +147,7 @@ TEST(AgreementPower, OverestimatedStandardErrorsFail) {
 // a - b varies less than se_a^2 + se_b^2 says, every tolerance is ~17% looser than
 // stated. The chi-square over the 318 cells shows it (X^2/dof = 0.78, P(X^2 <= observed)
 // = 0.0013 at these seeds), though not beyond the 1e-4 band the other tests use.
-TEST(AgreementPower, SharedSeedsFail) {
+TEST(AgreementPower, SharedSeedsLowerTheChiSquare) {
     Scene scene = scenes::loadScene("cornell-smallvcm-diffuse", kW, kH);
     const test::Estimate pt = pathTracing(scene, 7031, 64);
     RenderSettings st;
