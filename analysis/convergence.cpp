@@ -65,9 +65,11 @@ std::vector<ConvergenceConfig> parseConfigurations(const std::string& list, cons
                 c.settings.russianRoulette = true;
             else if (opt == "explicit")
                 c.settings.explicitMis = true;
+            else if (opt == "sobol")
+                c.settings.sampler = SamplerKind::Sobol;
             else
                 throw std::invalid_argument("--algos: unknown option '" + opt + "' in '" + item +
-                                            "' (use balance, power, uniform, rr, explicit or mask=LIST)");
+                                            "' (use balance, power, uniform, rr, explicit, sobol or mask=LIST)");
         }
         out.push_back(c);
     }

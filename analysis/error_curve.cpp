@@ -15,6 +15,7 @@ std::string configurationLabel(const RenderSettings& s) {
     std::string label = name + ":" + heuristicName(s.heuristic);
     if (s.russianRoulette) label += ":rr";
     if (s.explicitMis) label += ":explicit";
+    if (s.sampler == SamplerKind::Sobol) label += ":sobol";
     if (s.techniques != "all") label += ":mask=" + s.techniques;
     return label;
 }

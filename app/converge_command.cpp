@@ -358,7 +358,8 @@ Subcommand addConvergeCommand(CLI::App& cli) {
     converge->add_option("--reference", c.reference,
                          "REF.exr from 'pathlab reference' (default: the scene's closed form)");
     converge
-        ->add_option("--algos", c.algos, "configurations: pt, lt, bpt[:balance|power|uniform|rr|explicit|mask=LIST]")
+        ->add_option("--algos", c.algos,
+                     "configurations: pt, lt, bpt[:balance|power|uniform|rr|explicit|sobol|mask=LIST]")
         ->capture_default_str();
     auto* time = converge->add_option("--time", o.seconds, "wall-clock seconds per run and configuration")
                      ->check(CLI::PositiveNumber);

@@ -18,6 +18,7 @@ GuiState guiStateFromCommandLine(const CLI::App& command, const RenderOptions& o
     if (given("--techniques")) st.settings.techniques = o.settings.techniques;
     if (given("--rr")) st.settings.russianRoulette = true;
     if (given("--explicit-mis")) st.settings.explicitMis = true;
+    if (given("--sampler")) st.settings.sampler = o.settings.sampler;
     if (given("--size")) {
         st.width = o.width;
         st.height = o.height;

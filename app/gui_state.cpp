@@ -13,6 +13,8 @@ const std::map<std::string, Algorithm> kAlgorithms{
     {"pt", Algorithm::PT}, {"lt", Algorithm::LT}, {"bpt", Algorithm::BPT}};
 const std::map<std::string, MisHeuristic> kHeuristics{
     {"balance", MisHeuristic::Balance}, {"power", MisHeuristic::Power}, {"uniform", MisHeuristic::Uniform}};
+const std::map<std::string, SamplerKind> kSamplers{{"independent", SamplerKind::Independent},
+                                                   {"sobol", SamplerKind::Sobol}};
 
 json vec3(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
 
@@ -91,6 +93,7 @@ json stateToJson(const GuiState& s) {
                    {"seed", r.seed},
                    {"techniques", r.techniques},
                    {"explicitMis", r.explicitMis},
+                   {"sampler", samplerName(r.sampler)},
                    {"targetSpp", s.targetSpp},
                    {"targetSeconds", s.targetSeconds},
                    {"paused", s.paused}};
@@ -144,6 +147,7 @@ void readRender(const Reader& top, GuiState& s) {
     s.settings.seed = r.number<uint64_t>("seed", s.settings.seed, 0, 9007199254740992.0);
     s.settings.techniques = r.string("techniques", s.settings.techniques);
     s.settings.explicitMis = r.boolean("explicitMis", s.settings.explicitMis);
+    s.settings.sampler = lookup(r, "sampler", kSamplers, s.settings.sampler);
     try {
         (void)TechniqueMask::parse(s.settings.techniques, s.settings.maxLength);
     } catch (const std::exception& e) {

@@ -167,6 +167,10 @@ void GuiApp::renderControls() {
     changed |= ImGui::Checkbox("Russian roulette", &s.russianRoulette);
     changed |= ImGui::Checkbox("explicit MIS weights", &s.explicitMis);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("weights from the definition instead of the recursive dVCM/dVC");
+    bool sobol = s.sampler == SamplerKind::Sobol;
+    changed |= ImGui::Checkbox("Sobol sampler", &sobol);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Owen-scrambled Sobol points instead of independent random numbers");
+    s.sampler = sobol ? SamplerKind::Sobol : SamplerKind::Independent;
     ImGui::InputScalar("seed", ImGuiDataType_U64, &s.seed);
     if (ImGui::IsItemDeactivatedAfterEdit()) changed = true;
     ImGui::InputText("techniques", &techniquesField_);

@@ -21,6 +21,9 @@ void addRenderFlags(CLI::App& c, RenderFlags& f) {
         ->capture_default_str();
     c.add_flag("--rr", o.settings.russianRoulette, "Russian roulette (its probability is in every pdf)");
     c.add_flag("--explicit-mis", o.settings.explicitMis, "explicit MIS weights instead of the recursive ones");
+    c.add_option("--sampler", f.sampler, "independent | sobol (Owen-scrambled, docs/sampler.md)")
+        ->check(CLI::IsMember({"independent", "sobol"}))
+        ->capture_default_str();
 }
 
 RenderOptions resolveRenderFlags(const RenderFlags& f) {
@@ -31,6 +34,7 @@ RenderOptions resolveRenderFlags(const RenderFlags& f) {
     RenderOptions o = f.options;
     o.settings.algorithm = algorithms.at(f.algo);
     o.settings.heuristic = heuristics.at(f.mis);
+    o.settings.sampler = f.sampler == "sobol" ? SamplerKind::Sobol : SamplerKind::Independent;
     if (!f.size.empty()) {
         const Extent e = parseSize(f.size, "--size");
         o.width = e.width;

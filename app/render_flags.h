@@ -9,11 +9,11 @@
 namespace pl::app {
 
 struct RenderFlags {
-    RenderOptions options;                          // the options CLI11 can fill in directly
-    std::string algo = "bpt", mis = "power", size;  // text until resolveRenderFlags
+    RenderOptions options;                                                   // the options CLI11 can fill in directly
+    std::string algo = "bpt", mis = "power", sampler = "independent", size;  // text until resolveRenderFlags
 };
 
-// --scene --camera --algo --mis --max-length --size --seed --techniques --rr --explicit-mis
+// --scene --camera --algo --mis --max-length --size --seed --techniques --rr --explicit-mis --sampler
 void addRenderFlags(CLI::App& command, RenderFlags& flags);
 
 // The options with algorithm, heuristic and size read from their text, the

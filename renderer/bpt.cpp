@@ -29,9 +29,9 @@ void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, Contr
 void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, ContributionSink& sink, Scratch& sc,
                                      SampleObserver* observer) const {
     const uint64_t pixel = uint64_t(py) * camera_.width() + px;
-    CounterRng lightRng(settings_.seed, pixel, sampleIndex, Stream::Light);
-    CounterRng eyeRng(settings_.seed, pixel, sampleIndex, Stream::Eye);
-    CounterRng connRng(settings_.seed, pixel, sampleIndex, Stream::Connect);
+    Sampler lightRng(settings_.sampler, settings_.seed, pixel, sampleIndex, Stream::Light);
+    Sampler eyeRng(settings_.sampler, settings_.seed, pixel, sampleIndex, Stream::Eye);
+    Sampler connRng(settings_.sampler, settings_.seed, pixel, sampleIndex, Stream::Connect);
     Context ctx{px, py, sc, sink, observer, !recursive_ || observer != nullptr};
 
     walkFromLight(lightRng, ctx);  // y0 .. y_{nL-1}, and t = 0 where it enters the lens
@@ -46,8 +46,8 @@ void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, Contr
     }
     for (int s = 1; s <= nL && s <= K; ++s) {
         if (!plan_.active(s, 1)) continue;
-        const float u1 = connRng.next(), u2 = connRng.next();  // drawn even when y_{s-1} cannot connect
-        splatToCamera(s, u1, u2, ctx);
+        const Vec2 u = connRng.next2D();  // drawn even when y_{s-1} cannot connect
+        splatToCamera(s, u.x, u.y, ctx);
     }
     if (observer) observer->subpaths(sc.light, sc.eye);
 }
@@ -77,7 +77,7 @@ private:
     float pick_;
 };
 
-void BidirectionalIntegrator::walkFromLight(CounterRng& rng, Context& ctx) const {
+void BidirectionalIntegrator::walkFromLight(Sampler& rng, Context& ctx) const {
     std::vector<PathVertex>& y = ctx.sc.light;
     y.clear();
     const int nL = plan_.maxLightVertices();
@@ -87,8 +87,8 @@ void BidirectionalIntegrator::walkFromLight(CounterRng& rng, Context& ctx) const
     float pick;
     const int li = scene_.pickLight(rng.next(), pick);
     const Light& light = scene_.lights[size_t(li)];
-    float u1 = rng.next(), u2 = rng.next(), u3 = rng.next(), u4 = rng.next();
-    EmissionSample e = emit(light, scene_.bounds(), u1, u2, u3, u4);
+    const Vec2 uPos = rng.next2D(), uDir = rng.next2D();
+    EmissionSample e = emit(light, scene_.bounds(), uPos.x, uPos.y, uDir.x, uDir.y);
     if (!(e.emissionPdfW > 0.f)) return;
     PathVertex& y0 = y.emplace_back();
     y0.kind = VertexKind::Light;
@@ -135,16 +135,15 @@ private:
     Context& ctx_;
 };
 
-void BidirectionalIntegrator::walkFromEye(CounterRng& rng, Context& ctx) const {
+void BidirectionalIntegrator::walkFromEye(Sampler& rng, Context& ctx) const {
     std::vector<PathVertex>& z = ctx.sc.eye;
     z.clear();
     const int nE = plan_.maxEyeVertices();
     z.reserve(size_t(nE) + 1);  // references to earlier vertices stay valid
     if (nE == 0) return;
     // z0: a point on the lens, and a direction through the pixel.
-    float rx = ctx.px + rng.next(), ry = ctx.py + rng.next();
-    float ul1 = rng.next(), ul2 = rng.next();
-    CameraRay cr = camera_.generateRay(rx, ry, ul1, ul2);
+    const Vec2 uPixel = rng.next2D(), uLens = rng.next2D();
+    CameraRay cr = camera_.generateRay(ctx.px + uPixel.x, ctx.py + uPixel.y, uLens.x, uLens.y);
     PathVertex& z0 = z.emplace_back();
     z0.kind = VertexKind::Camera;
     z0.p = cr.lensPoint;

@@ -23,7 +23,7 @@
 #include "path_vertex.h"
 #include "random_walk.h"
 #include "render_settings.h"
-#include "rng.h"
+#include "sampler.h"
 #include "sample_observer.h"
 #include "scene.h"
 #include "technique.h"
@@ -60,15 +60,15 @@ private:
     class LightWalk;
     class EyeWalk;
 
-    void walkFromLight(CounterRng& rng, Context& ctx) const;
-    void walkFromEye(CounterRng& rng, Context& ctx) const;
+    void walkFromLight(Sampler& rng, Context& ctx) const;
+    void walkFromEye(Sampler& rng, Context& ctx) const;
     // The techniques (bpt_techniques.cpp).
     void eyeHitsLight(int t, const Vec3& dir, const PathVertex& prev, Context& ctx) const;
     void eyeHitsEnvironment(int t, const WalkRay& ray, Context& ctx) const;
     void weighEyeHit(TechniqueSample& c, const PathVertex& z, const RadianceQuery& q, float pick, double pL1,
                      const Vec3& from, Context& ctx) const;
     void lightHitsLens(int s, const WalkRay& ray, float tMax, const Light& light, Context& ctx) const;
-    void nextEventEstimation(CounterRng& rng, int t, Context& ctx) const;
+    void nextEventEstimation(Sampler& rng, int t, Context& ctx) const;
     void connectVertices(int s, int t, Context& ctx) const;
     void splatToCamera(int s, float u1, float u2, Context& ctx) const;
     // The combination: the MIS weight, the film, the observer.

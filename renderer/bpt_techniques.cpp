@@ -126,14 +126,14 @@ void BidirectionalIntegrator::lightHitsLens(int s, const WalkRay& ray, float tMa
 }
 
 // s = 1: next-event estimation. A point y0 sampled on a light for z.
-void BidirectionalIntegrator::nextEventEstimation(CounterRng& rng, int t, Context& ctx) const {
+void BidirectionalIntegrator::nextEventEstimation(Sampler& rng, int t, Context& ctx) const {
     const PathVertex& z = ctx.sc.eye[size_t(t - 1)];
     const float cz = continuation(z);
     float pick;
     const int li = scene_.pickLight(rng.next(), pick);
     const Light& L = scene_.lights[size_t(li)];
-    float u1 = rng.next(), u2 = rng.next();
-    IlluminationSample is = illuminate(L, scene_.bounds(), z.p, u1, u2);
+    const Vec2 u = rng.next2D();
+    IlluminationSample is = illuminate(L, scene_.bounds(), z.p, u.x, u.y);
     BsdfEval ez = z.bsdf.evaluate(is.dirToLight);
     if (!(is.directPdfW > 0.f) || isBlack(is.radiance) || isBlack(ez.f)) return;
     TechniqueSample c;

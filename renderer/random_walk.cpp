@@ -26,11 +26,12 @@ void fillHitVertex(PathVertex& v, const Hit& hit, const PathVertex& prev, const 
 
 // Samples the next direction at v (BSDF, then Russian roulette); false ends
 // the walk. Sets the reverse density of the vertex before v.
-bool scatter(const Scene& scene, const WalkSettings& ws, CounterRng& rng, const PathVertex& v, PathVertex& prev,
+bool scatter(const Scene& scene, const WalkSettings& ws, Sampler& rng, const PathVertex& v, PathVertex& prev,
              WalkRay& ray) {
     BsdfSample bs;
-    float uL = rng.next(), ua = rng.next(), ub = rng.next();
-    if (!v.bsdf.sample(uL, ua, ub, bs)) return false;
+    const float uL = rng.next();
+    const Vec2 u = rng.next2D();
+    if (!v.bsdf.sample(uL, u.x, u.y, bs)) return false;
     float cont = ws.russianRoulette ? v.bsdf.continuationProb() : 1.f;
     if (ws.russianRoulette && rng.next() >= cont) return false;
     bs.pdfFwd *= cont;
@@ -51,7 +52,7 @@ bool scatter(const Scene& scene, const WalkSettings& ws, CounterRng& rng, const 
 
 }  // namespace
 
-uint64_t randomWalk(const Scene& scene, const RecursiveMis& mis, const WalkSettings& ws, CounterRng& rng, WalkRay ray,
+uint64_t randomWalk(const Scene& scene, const RecursiveMis& mis, const WalkSettings& ws, Sampler& rng, WalkRay ray,
                     std::vector<PathVertex>& path, WalkEvents& events) {
     uint64_t rays = 0;
     if (ws.maxVertices < 2) return rays;

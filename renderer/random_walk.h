@@ -9,7 +9,7 @@
 #include <vector>
 #include "mis_recursive.h"
 #include "path_vertex.h"
-#include "rng.h"
+#include "sampler.h"
 #include "scene.h"
 
 namespace pl {
@@ -49,7 +49,7 @@ struct WalkSettings {
 
 // Extends `path` (holding v0, with capacity for maxVertices + 1) from `ray`.
 // Returns the number of rays traced.
-uint64_t randomWalk(const Scene& scene, const RecursiveMis& mis, const WalkSettings& settings, CounterRng& rng,
+uint64_t randomWalk(const Scene& scene, const RecursiveMis& mis, const WalkSettings& settings, Sampler& rng,
                     WalkRay ray, std::vector<PathVertex>& path, WalkEvents& events);
 
 }  // namespace pl

@@ -11,6 +11,8 @@ const char* algorithmName(Algorithm a) {
     return "?";
 }
 
+const char* samplerName(SamplerKind k) { return k == SamplerKind::Sobol ? "sobol" : "independent"; }
+
 TechniqueMask techniqueMask(const RenderSettings& st) {
     TechniqueMask m = TechniqueMask::parse(st.techniques, st.maxLength);
     for (int k = 1; k <= st.maxLength; ++k)

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include "mis.h"
+#include "sampler.h"
 #include "technique.h"
 
 namespace pl {
@@ -22,6 +23,7 @@ struct RenderSettings {
     uint64_t seed = 1;
     std::string techniques = "all";  // TechniqueMask::parse syntax, intersected with the algorithm's set
     bool explicitMis = false;        // use the explicit weights even when the recursive ones apply
+    SamplerKind sampler = SamplerKind::Independent;  // where the random numbers come from (sampler.h)
 };
 
 // The techniques the algorithm uses, intersected with the user's list.

@@ -40,6 +40,7 @@ void expectSameBits(const Rendered& a, const Rendered& b, const std::string& wha
 struct Case {
     const char* scene;
     Algorithm algorithm;
+    SamplerKind sampler = SamplerKind::Independent;
 };
 
 class Determinism : public ::testing::TestWithParam<Case> {};
@@ -51,6 +52,7 @@ TEST_P(Determinism, SameBitsForOneTwoAndFourThreads) {
     st.algorithm = c.algorithm;
     st.maxLength = 6;
     st.seed = 7;
+    st.sampler = c.sampler;
     const Rendered one = render(scene, st, 1, 2);
     double energy = 0;
     for (float v : one.image.rgb) energy += v;
@@ -62,7 +64,9 @@ TEST_P(Determinism, SameBitsForOneTwoAndFourThreads) {
 INSTANTIATE_TEST_SUITE_P(Scenes, Determinism,
                          ::testing::Values(Case{"cornell-smallvcm", Algorithm::BPT},
                                            Case{"cornell-smallvcm", Algorithm::LT},
-                                           Case{"furnace:lens=0.1", Algorithm::BPT}, Case{"caustic", Algorithm::LT}));
+                                           Case{"furnace:lens=0.1", Algorithm::BPT}, Case{"caustic", Algorithm::LT},
+                                           Case{"cornell-smallvcm", Algorithm::BPT, SamplerKind::Sobol},
+                                           Case{"caustic", Algorithm::LT, SamplerKind::Sobol}));
 
 // The stress suite's audited render adds its splats in the same order.
 TEST(Determinism, AuditedRenderSameBitsForAnyThreadCount) {

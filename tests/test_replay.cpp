@@ -9,9 +9,11 @@
 using namespace pl;
 
 TEST(Replay, RecordedContributionsAreTheRenderedOnes) {
-    for (const char* name : {"cornell-smallvcm", "cornell-smallvcm-diffuse", "furnace"}) {
-        Scene scene = scenes::loadScene(name, 20, 20);
+    for (const char* name : {"cornell-smallvcm", "cornell-smallvcm-diffuse", "furnace", "cornell-smallvcm+sobol"}) {
+        const std::string scenePart = std::string(name).substr(0, std::string(name).find('+'));
+        Scene scene = scenes::loadScene(scenePart, 20, 20);
         RenderSettings st;
+        if (scenePart != name) st.sampler = SamplerKind::Sobol;
         st.maxLength = 7;
         st.seed = 3;
         BidirectionalIntegrator integ(scene, st);

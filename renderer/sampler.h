@@ -1,0 +1,118 @@
+// Where a sample's random numbers come from. Both samplers are pure
+// functions of (seed, pixel, sample index, stream, dimension), so any sample
+// can be regenerated exactly, whatever the number of threads.
+//
+// - Independent: the counter-based generator of rng.h, one value per
+//   dimension; every estimate of a pixel is independent of the others.
+// - Sobol: the first two dimensions of the Sobol sequence, Owen-scrambled
+//   with hashes (Burley 2020, "Practical Hash-based Owen Scrambling"), for
+//   every 1D or 2D request ("padding"). Each request gets its own per-pixel
+//   shuffle of the sample index and its own scrambles, so the samples of one
+//   pixel are stratified in every 1D and 2D projection the walk asks for,
+//   while different requests and different pixels stay uncorrelated.
+//
+// A request is a "dimension": next() and next2D() each use one. The layout
+// per stream (docs/sampler.md): the eye walk asks for the pixel position
+// (2D), the lens (2D), then per bounce the lobe (1D), the direction (2D) and
+// Russian roulette (1D); the light walk for the light (1D), the point on it
+// (2D), the direction (2D), then per bounce the same as the eye walk; the
+// connection stream for s = 1 per t (light 1D, point 2D) and t = 1 per s
+// (lens 2D).
+#pragma once
+#include <cstdint>
+#include "rng.h"
+#include "vecmath.h"
+
+namespace pl {
+
+enum class SamplerKind { Independent, Sobol };
+const char* samplerName(SamplerKind k);
+
+namespace sobol {
+
+inline uint32_t reverseBits(uint32_t x) {
+    x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+    x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+    x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
+    x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
+    return (x >> 16) | (x << 16);
+}
+
+// A hash that only lets higher bits depend on lower ones (Laine and Karras
+// 2011; constants of Burley 2020, listing 2).
+inline uint32_t laineKarras(uint32_t x, uint32_t seed) {
+    x += seed;
+    x ^= x * 0x6c50b47cu;
+    x ^= x * 0xb82f1e52u;
+    x ^= x * 0xc7afe638u;
+    x ^= x * 0x8d22f6e6u;
+    return x;
+}
+
+// Owen scrambling of a base-2 fraction: a random permutation of every
+// aligned interval of every size, nested (Burley 2020, listing 3).
+inline uint32_t nestedUniformScramble(uint32_t x, uint32_t seed) {
+    return reverseBits(laineKarras(reverseBits(x), seed));
+}
+
+// Dimension 1 of the Sobol sequence (primitive polynomial x + 1): the
+// direction numbers are v_0 = 1/2, v_i = v_{i-1} xor v_{i-1} / 2.
+inline uint32_t sobolDimension1(uint32_t index) {
+    uint32_t x = 0, v = 0x80000000u;
+    for (; index; index >>= 1, v ^= v >> 1)
+        if (index & 1u) x ^= v;
+    return x;
+}
+
+// Dimension 0 is the van der Corput sequence.
+inline uint32_t sobolDimension0(uint32_t index) { return reverseBits(index); }
+
+inline float toUnit(uint32_t x) { return float(x >> 8) * 0x1.0p-24f; }
+
+}  // namespace sobol
+
+class Sampler {
+public:
+    Sampler(SamplerKind kind, uint64_t seed, uint64_t pixel, uint64_t sampleIndex, Stream stream)
+        : counter_(seed, pixel, sampleIndex, stream),
+          key_(mix64(mix64(seed ^ 0x5851f42d4c957f2dULL) ^ pixel) ^ (uint64_t(stream) * 0xD6E8FEB86659FD93ULL)),
+          index_(uint32_t(sampleIndex)),
+          sobol_(kind == SamplerKind::Sobol) {}
+
+    // A uniform float in [0, 1): one dimension.
+    float next() {
+        if (!sobol_) return counter_.next();
+        const uint32_t seed = nextSeed();
+        const uint32_t i = sobol::nestedUniformScramble(index_, seed);
+        return sobol::toUnit(sobol::nestedUniformScramble(sobol::sobolDimension0(i), hashCombine(seed, 1)));
+    }
+
+    // A uniform point in [0, 1)^2: one dimension too, stratified as a pair.
+    Vec2 next2D() {
+        if (!sobol_) {
+            const float u = counter_.next();
+            return {u, counter_.next()};
+        }
+        const uint32_t seed = nextSeed();
+        const uint32_t i = sobol::nestedUniformScramble(index_, seed);
+        return {sobol::toUnit(sobol::nestedUniformScramble(sobol::sobolDimension0(i), hashCombine(seed, 1))),
+                sobol::toUnit(sobol::nestedUniformScramble(sobol::sobolDimension1(i), hashCombine(seed, 2)))};
+    }
+
+    // How many requests were made so far.
+    uint32_t dimension() const { return sobol_ ? dimension_ : counter_.dimension(); }
+
+private:
+    uint32_t nextSeed() { return uint32_t(mix64(key_ + 0x9e3779b97f4a7c15ULL * (++dimension_))); }
+    static uint32_t hashCombine(uint32_t seed, uint32_t v) {
+        return seed ^ (v + 0x9e3779b9u + (seed << 6) + (seed >> 2));
+    }
+
+    CounterRng counter_;
+    uint64_t key_;
+    uint32_t index_;
+    uint32_t dimension_ = 0;
+    bool sobol_;
+};
+
+}  // namespace pl
