@@ -4,7 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include "analysis/pixel_samples.h"
 #include "analysis/reference_file.h"
+#include "gui_pixel_window.h"
 #include "scenes/scene_library.h"
 #include "viz/error_plot.h"
 #include "viz/inspector_table.h"
@@ -53,7 +55,9 @@ std::string maskToString(const TechniqueMask& mask, int K) {
 }
 
 GuiApp::GuiApp(const GuiState& state, int threads, bool background)
-    : session_(std::make_unique<RenderSession>(threads, background)), canvas_(std::make_unique<viz::Canvas>()) {
+    : session_(std::make_unique<RenderSession>(threads, background)),
+      pixelWindow_(std::make_unique<PixelWindow>(threads)),
+      canvas_(std::make_unique<viz::Canvas>()) {
     st_.scene.clear();
     std::string err = applyState(state);
     if (!err.empty()) throw std::runtime_error(err);
@@ -61,7 +65,10 @@ GuiApp::GuiApp(const GuiState& state, int threads, bool background)
     if (!statusError_) status("scene " + st_.scene + ": " + (scene_ ? scene_->description : ""));
 }
 
-GuiApp::~GuiApp() { session_.reset(); }
+GuiApp::~GuiApp() {
+    pixelWindow_.reset();
+    session_.reset();
+}
 
 void GuiApp::status(const std::string& message, bool error) {
     status_ = message;
@@ -255,31 +262,31 @@ void GuiApp::selectPixel(glm::ivec2 p) {
     st_.step = -1;
 }
 
-// The first sample after the current one where technique (s,t) contributes (w f/p != 0).
+// The first sample after the current one where technique (s,t) contributes
+// (w f/p != 0) to the inspected pixel: for t <= 1 a splat that lands in it,
+// from whichever pixel's sample (the inspector then shows that sample).
 void GuiApp::findSample(const Technique& want) {
     if (!st_.pixel) {
         status("click a pixel in the render view first", true);
         return;
     }
-    PathRecord rec;
-    auto start = std::chrono::steady_clock::now();
-    for (uint64_t i = st_.sample + 1, n = 0; n < 100000; ++i, ++n) {
-        if (!session_->inspect(st_.pixel->x, st_.pixel->y, i, rec)) return;
-        for (const TechniqueRecord& t : rec.techniques)
-            if (t.st == want && !isBlack(t.weighted)) {
-                st_.sample = i;
-                st_.step = -1;
-                status("sample " + std::to_string(i) + ": " + techniqueName(want) + " contributes");
-                return;
-            }
-        if (std::chrono::steady_clock::now() - start > std::chrono::milliseconds(250)) {
-            status("no sample in " + std::to_string(st_.sample + 1) + ".." + std::to_string(i) + " with a non-zero " +
-                       techniqueName(want) + " (searched 0.25 s)",
-                   true);
-            return;
-        }
+    auto scene = session_->scene();
+    if (!scene) return;
+    const glm::ivec2 p = *st_.pixel;
+    const int tries = want.t >= 2 ? 100000 : 4096;
+    const auto hit = findContribution(*scene, session_->settings(), p.x, p.y, want, st_.sample + 1, tries, 0.5);
+    if (!hit) {
+        status("no sample after " + std::to_string(st_.sample) + " where " + techniqueName(want) +
+                   " contributes to pixel " + std::to_string(p.x) + "," + std::to_string(p.y) + " (searched 0.5 s)",
+               true);
+        return;
     }
-    status("no sample with a non-zero " + techniqueName(want) + " in 100000 samples", true);
+    st_.pixel = glm::ivec2(hit->sourceX, hit->sourceY);
+    st_.sample = hit->sample;
+    st_.step = -1;
+    status("sample " + std::to_string(hit->sample) + " of pixel " + std::to_string(hit->sourceX) + "," +
+           std::to_string(hit->sourceY) + ": " + techniqueName(want) + " lands in " + std::to_string(p.x) + "," +
+           std::to_string(p.y));
 }
 
 int GuiApp::thumbnailFactor() const {

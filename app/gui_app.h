@@ -22,6 +22,8 @@
 
 namespace pl::app {
 
+class PixelWindow;  // gui_pixel_window.h
+
 enum class Panel { Render, Scene, Grid, Inspector, Error };
 const char* panelName(Panel p);  // "render", "scene", "grid", "inspector", "error"
 bool parsePanel(const std::string& name, Panel& out);
@@ -47,6 +49,7 @@ public:
     std::string loadReference(const std::string& spec);
 
     RenderSession& session() { return *session_; }
+    PixelWindow& pixelWindow() { return *pixelWindow_; }
     const Scene& scene() const { return *scene_; }
     // Pulls the latest snapshot and, when the inspected pixel or sample changed,
     // replays the sample. frame() calls it (spreading a new image and new
@@ -119,6 +122,7 @@ private:
     GuiState st_;
     std::shared_ptr<const Scene> scene_;
     std::unique_ptr<RenderSession> session_;
+    std::unique_ptr<PixelWindow> pixelWindow_;  // "Pixel": the per-pixel sample explorer
     std::shared_ptr<const SessionSnapshot> snap_;
     uint64_t shownGeneration_ = ~0ull, shownSpp_ = ~0ull, shownTechniqueSpp_ = ~0ull;
     uint64_t shownTechniqueGeneration_ = ~0ull;

@@ -3,6 +3,7 @@
 #include <imgui_stdlib.h>
 #include <cmath>
 #include "gui_app.h"
+#include "gui_pixel_window.h"
 #include "gui_shortcuts.h"
 #include "scenes/scene_library.h"
 #include "viz/inspector_table.h"
@@ -77,6 +78,7 @@ void GuiApp::frame() {
     sceneWindow();
     gridWindow();
     inspectorWindow();
+    pixelWindow_->frame(st_, *session_, *canvas_, [this](const std::string& m, bool e) { status(m, e); });
     errorWindow();
     largeTechniqueWindow();
     helpWindow();

@@ -1,12 +1,16 @@
 // `pathlab inspect --pixel X,Y --sample I`: replays one sample of a pixel
 // (exactly as the render samples it) and prints its path record: every
 // technique with its visibility, MIS weight and f/p, or the whole record as JSON.
+// With --find S,T it first looks for a sample (from --sample on) where
+// technique (s,t) contributes to the pixel; for t <= 1 that is another
+// pixel's sample whose splat lands here, and that sample is shown.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include "commands.h"
 #include "parse_values.h"
 #include "render_flags.h"
+#include "analysis/pixel_samples.h"
 #include "io/render_output.h"
 #include "scenes/scene_library.h"
 #include "subcommands.h"
@@ -40,11 +44,43 @@ int inspectCommand(const RenderOptions& o, int px, int py, uint64_t sample, bool
     return 0;
 }
 
+namespace {
+Technique parseTechnique(const std::string& text) {
+    Technique st;
+    char rest = 0;
+    if (std::sscanf(text.c_str(), "%d,%d%c", &st.s, &st.t, &rest) != 2 || st.s < 0 || st.t < 0)
+        throw std::invalid_argument("--find: expected S,T (e.g. 2,1), got '" + text + "'");
+    return st;
+}
+
+int findAndInspect(const RenderOptions& o, int px, int py, const Technique& st, uint64_t first, int samples,
+                   bool json) {
+    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr});
+    if (px < 0 || py < 0 || px >= scene.camera.width() || py >= scene.camera.height())
+        throw std::runtime_error("pixel " + std::to_string(px) + "," + std::to_string(py) + " is outside the " +
+                                 std::to_string(scene.camera.width()) + "x" + std::to_string(scene.camera.height()) +
+                                 " image");
+    const auto hit = findContribution(scene, o.settings, px, py, st, first, samples);
+    if (!hit) {
+        std::fprintf(stderr, "pathlab: no sample in %llu..%llu where (%d,%d) contributes to pixel %d,%d\n",
+                     (unsigned long long)first, (unsigned long long)(first + uint64_t(samples) - 1), st.s, st.t, px,
+                     py);
+        return 1;
+    }
+    if (!json)
+        std::printf("(%d,%d) contributes to pixel %d,%d in sample %llu of pixel %d,%d:\n", st.s, st.t, px, py,
+                    (unsigned long long)hit->sample, hit->sourceX, hit->sourceY);
+    return inspectCommand(o, hit->sourceX, hit->sourceY, hit->sample, json);
+}
+}  // namespace
+
 Subcommand addInspectCommand(CLI::App& cli) {
     struct Options {
         RenderFlags flags;
         std::string pixel;
         uint64_t sample = 0;
+        std::string find;
+        int findSamples = 4096;
         bool json = false;
     };
     auto o = std::make_shared<Options>();
@@ -52,11 +88,16 @@ Subcommand addInspectCommand(CLI::App& cli) {
     addRenderFlags(*inspect, o->flags);
     inspect->add_option("--pixel", o->pixel, "X,Y")->required();
     inspect->add_option("--sample", o->sample, "sample index (= iteration)")->capture_default_str();
+    inspect->add_option("--find", o->find, "S,T: the first sample from --sample on where (s,t) contributes here");
+    inspect->add_option("--find-samples", o->findSamples, "how many sample indices --find tries")
+        ->check(CLI::Range(1, 1 << 24))
+        ->capture_default_str();
     inspect->add_flag("--json", o->json, "print the record as JSON");
     return {inspect, [o] {
                 const RenderOptions render = resolveRenderFlags(o->flags);
                 const glm::ivec2 p = parsePixel(o->pixel, "--pixel");
-                return inspectCommand(render, p.x, p.y, o->sample, o->json);
+                if (o->find.empty()) return inspectCommand(render, p.x, p.y, o->sample, o->json);
+                return findAndInspect(render, p.x, p.y, parseTechnique(o->find), o->sample, o->findSamples, o->json);
             }};
 }
 

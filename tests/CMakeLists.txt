@@ -28,6 +28,9 @@ if(TARGET test_viz_render_view)
 endif()
 # Command-line behaviour (exit codes, one-line errors) is tested by a script.
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:pathlab>)
+# `pathlab pixel`: its total is the rendered pixel; replays; bad input.
+add_test(NAME pixel_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_cli.sh $<TARGET_FILE:pathlab>)
+set_tests_properties(pixel_cli PROPERTIES TIMEOUT 600)
 # The stress suite (assets/scenes/stress) in its short mode: exit 1 when a case fails.
 add_test(NAME stress COMMAND $<TARGET_FILE:pathlab> stress)
 set_tests_properties(stress PROPERTIES TIMEOUT 600)
