@@ -12,11 +12,18 @@
 
 namespace pl {
 
+// The layers: the kLayers techniques with the largest weighted sums at the
+// pixel, then (when more techniques contribute) one layer "other" for the rest.
+constexpr int kHistogramLayers = 7;
+
 struct PixelHistogram {
     double log10Min = 0, log10Max = 1;  // the axis, in decades
     int bins = 0;
-    std::vector<Technique> techniques;          // the stacked layers, in plan slot order (those with samples)
-    std::vector<std::vector<uint64_t>> counts;  // [layer][bin]
+    std::vector<Technique> techniques;  // the named layers, largest sum first
+    bool other = false;                 // a last layer holds every other technique
+    int layers() const { return int(techniques.size()) + (other ? 1 : 0); }
+    int layerOf(const Technique& st) const;     // -1: none (no positive contribution)
+    std::vector<std::vector<uint64_t>> counts;  // [layer][bin], layers() of them
     uint64_t zeros = 0;
     uint64_t binTotal(int bin) const;
     double binLow(int bin) const { return log10Min + (log10Max - log10Min) * bin / bins; }  // log10 of its left edge

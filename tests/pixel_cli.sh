@@ -28,13 +28,13 @@ sys.exit(0 if list(want) == got and sum(want) > 0 else (print(want, got) or 1))
 PY
     then echo "ok: $scene $algo pixel $x,$y total = rendered pixel"; else echo "FAIL: $scene $algo pixel $x,$y"; fail=1; fi
 }
-check_total cornell-smallvcm bpt 11 17
-check_total cornell-smallvcm lt 11 17
-check_total caustic bpt 9 17
-check_total caustic lt 9 17
+check_total cornell-smallvcm bpt 2 8
+check_total cornell-smallvcm lt 2 8
+check_total caustic bpt 15 13
+check_total caustic lt 15 13
 
 # The largest contribution, replayed by `pathlab inspect` at its source pixel and sample.
-"$PL" pixel --scene cornell-smallvcm --size 24x24 --seed 5 --pixel 11,17 --samples 16 --json > "$tmp/p.json"
+"$PL" pixel --scene cornell-smallvcm --size 24x24 --seed 5 --pixel 2,8 --samples 16 --json > "$tmp/p.json"
 read -r s t sample sx sy < <(python3 -c "import json,sys; l=json.load(open(sys.argv[1]))['largest'][0]; print(l['s'], l['t'], l['sample'], *l['source'])" "$tmp/p.json")
 "$PL" inspect --scene cornell-smallvcm --size 24x24 --seed 5 --pixel "$sx,$sy" --sample "$sample" --json > "$tmp/i.json"
 if python3 - "$tmp/p.json" "$tmp/i.json" <<'PY'
@@ -46,16 +46,16 @@ def techniques(r):
 ok = False
 for t in techniques(rec):
     st = (t.get('s'), t.get('t'))
-    if st == (l['s'], l['t']) and t.get('weighted') == l['weighted'] and list(t.get('pixel', [None, None])) == [11, 17]:
+    if st == (l['s'], l['t']) and t.get('weighted') == l['weighted'] and list(t.get('pixel', [None, None])) == [2, 8]:
         ok = True
 sys.exit(0 if ok else (print(l, [t for t in techniques(rec) if (t.get('s'), t.get('t')) == (l['s'], l['t'])]) or 1))
 PY
 then echo "ok: the largest ($s,$t) of sample $sample of pixel $sx,$sy replays in inspect"; else echo "FAIL: replay of the largest"; fail=1; fi
 
 # --find for a splat technique: the found sample's (s,1) lands in the pixel.
-out=$("$PL" inspect --scene cornell-smallvcm --size 24x24 --seed 5 --pixel 11,17 --find 2,1)
-if echo "$out" | head -1 | grep -q "(2,1) contributes to pixel 11,17 in sample" && echo "$out" | grep "s=2,t=1" | grep -q "pixel 11,17"; then
-    echo "ok: inspect --find 2,1 finds a splat landing in 11,17"
+out=$("$PL" inspect --scene cornell-smallvcm --size 24x24 --seed 5 --pixel 2,8 --find 2,1)
+if echo "$out" | head -1 | grep -q "(2,1) contributes to pixel 2,8 in sample" && echo "$out" | grep "s=2,t=1" | grep -q "pixel 2,8"; then
+    echo "ok: inspect --find 2,1 finds a splat landing in 2,8"
 else echo "FAIL: inspect --find: $out"; fail=1; fi
 
 # Bad input: one line, non-zero exit.

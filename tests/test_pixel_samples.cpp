@@ -54,11 +54,11 @@ TEST_P(PixelTotal, EqualsTheRenderedPixelBitForBit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PixelTotal,
-                         ::testing::Values(Case{"cornell-smallvcm", Algorithm::BPT, 11, 17, 1, 1},
-                                           Case{"cornell-smallvcm", Algorithm::LT, 11, 17, 1, 1},
+                         ::testing::Values(Case{"cornell-smallvcm", Algorithm::BPT, 2, 8, 1, 1},
+                                           Case{"cornell-smallvcm", Algorithm::LT, 2, 8, 1, 1},
                                            Case{"cornell-smallvcm", Algorithm::BPT, 5, 9, 3, 2},
-                                           Case{"caustic", Algorithm::BPT, 9, 17, 1, 1},
-                                           Case{"caustic", Algorithm::LT, 9, 17, 1, 1}));
+                                           Case{"caustic", Algorithm::BPT, 15, 13, 1, 1},
+                                           Case{"caustic", Algorithm::LT, 15, 13, 1, 1}));
 
 // Each heuristic's technique means add up to its pixel value, the variance
 // shares to 1, and the unweighted f/p does not depend on the heuristic.
@@ -66,7 +66,7 @@ TEST(PixelStudy, IdentitiesOfTheStatistics) {
     const Scene scene = scenes::loadScene("cornell-smallvcm", 16, 16);
     PixelStudyRequest q;
     q.settings = settingsFor(Algorithm::BPT);
-    q.region = {7, 12, 1, 1};
+    q.region = {1, 5, 1, 1};
     q.iterations = 16;
     q.compareHeuristics = true;
     const PixelStudy p = studyPixel(scene, q);
@@ -105,7 +105,7 @@ TEST(PixelStudy, HistogramCountsEveryContribution) {
     const Scene scene = scenes::loadScene("cornell-smallvcm", 16, 16);
     PixelStudyRequest q;
     q.settings = settingsFor(Algorithm::BPT);
-    q.region = {7, 12, 1, 1};
+    q.region = {1, 5, 1, 1};
     q.iterations = 8;
     const PixelStudy p = studyPixel(scene, q);
     uint64_t n = p.histogram.zeros;
@@ -125,7 +125,7 @@ TEST(PixelStudy, HistogramCountsEveryContribution) {
 TEST(PixelStudy, ListedSampleReplaysInTheInspector) {
     const Scene scene = scenes::loadScene("cornell-smallvcm", 16, 16);
     const RenderSettings s = settingsFor(Algorithm::BPT);
-    const PixelSamples ps = recordPixelSamples(scene, s, {7, 12, 1, 1}, 16);
+    const PixelSamples ps = recordPixelSamples(scene, s, {1, 5, 1, 1}, 16);
     const TechniquePlan plan(scene, s.maxLength, techniqueMask(s));
     const PixelStatistics st = pixelStatistics(ps, plan, 20);
     const BidirectionalIntegrator integ(scene, s);
@@ -145,7 +145,7 @@ TEST(PixelStudy, ListedSampleReplaysInTheInspector) {
         integ.sample(r.sourceX, r.sourceY, r.sample, sink, sc, &rec);
         bool found = false;
         for (const TechniqueRecord& t : rec.techniques)
-            if (t.st == r.c.st && t.pixelX == 7 && t.pixelY == 12 && t.weighted == r.c.weighted &&
+            if (t.st == r.c.st && t.pixelX == 1 && t.pixelY == 5 && t.weighted == r.c.weighted &&
                 t.unweighted == r.c.unweighted)
                 found = true;
         EXPECT_TRUE(found) << "(" << r.c.st.s << "," << r.c.st.t << ") sample " << r.sample << " of " << r.sourceX

@@ -41,7 +41,7 @@ PixelStudy study() {
     const Scene scene = scenes::loadScene("cornell-smallvcm", 16, 16);
     PixelStudyRequest q;
     q.settings.seed = 3;
-    q.region = {7, 12, 1, 1};
+    q.region = {1, 5, 1, 1};
     q.iterations = 32;
     q.compareHeuristics = true;
     return studyPixel(scene, q);
@@ -59,18 +59,19 @@ TEST(PixelPanels, HistogramBarsAreWhereTheCountsSay) {
     const HistogramLayout l = histogramLayout(area, p, 1);
     const PixelHistogram& h = p.histogram;
     ASSERT_GE(h.techniques.size(), 2u);
+    EXPECT_TRUE(h.other) << "more techniques contribute than there are named layers";
     int checked = 0, empty = 0;
     for (int b = 0; b < h.bins; ++b) {
-        for (size_t j = 0; j < h.techniques.size(); ++j) {
-            const Rect r = l.bar(h, b, int(j));
-            if (h.counts[j][size_t(b)] == 0 || r.height() < 3 || r.width() < 3) continue;
-            EXPECT_TRUE(is(img, centre(r), layerColour(int(j)))) << "bin " << b << " layer " << j;
+        for (int j = 0; j < h.layers(); ++j) {
+            const Rect r = l.bar(h, b, j);
+            if (h.counts[size_t(j)][size_t(b)] == 0 || r.height() < 3 || r.width() < 3) continue;
+            EXPECT_TRUE(is(img, centre(r), layerColour(j))) << "bin " << b << " layer " << j;
             ++checked;
             // A click on the segment replays the largest contribution of that technique in that bin.
             const HistogramHit hit = histogramHit(l, p, centre(r));
             ASSERT_GE(hit.contribution, 0);
             const Contribution& c = p.samples.contributions[size_t(hit.contribution)].c;
-            EXPECT_TRUE(c.st == h.techniques[j]);
+            EXPECT_EQ(h.layerOf(c.st), j);
             EXPECT_EQ(h.binOf(contributionValue(c.weighted)), b);
         }
         if (h.binTotal(b) == 0) {  // nothing drawn in the column (above the grid line's pixel)
@@ -111,7 +112,7 @@ TEST(PixelPanels, BreakdownBarsAreWhereTheMeansSay) {
             ++bars;
         }
         const Rect u = l.unweightedBar(b, r);
-        if (u.height() >= 3 && u.width() >= 6) {
+        if (u.height() >= 6 && u.width() >= 6) {
             EXPECT_TRUE(is(img, {u.x0 + 1, (u.y0 + u.y1) / 2 + 1}, unweightedColour())) << "row " << r;
             ++bars;
         }

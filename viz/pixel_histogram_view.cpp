@@ -35,8 +35,7 @@ HistogramLayout histogramLayout(const Rect& area, const PixelStudy& p, int scale
     l.text = {l.axes.x1 + 16.f * scale, area.y0 + line * 1.5f, area.x1 - 4.f * scale, area.y1};
     for (int b = 0; b < p.histogram.bins; ++b) l.countMax = std::max(l.countMax, p.histogram.binTotal(b));
     // The list of largest contributions starts below the statistics lines (mean, variance, shares).
-    int lines = 3;
-    for (const TechniqueStatistics& t : p.statistics.techniques) lines += t.count > 0;
+    const int lines = 3 + p.histogram.layers();
     float y = l.text.y0 + line * float(lines + 1);
     for (size_t i = 0; i < p.statistics.largest.size(); ++i, y += line)
         l.sampleRows.push_back({l.text.x0, y, l.text.x1, y + line});
@@ -72,8 +71,8 @@ void drawPixelHistogram(Canvas& c, const Rect& area, const PixelStudy& p, int sc
     c.text(area.x0 + 4.f * scale, l.axes.y0, std::to_string(l.countMax), scale, kDim);
     c.text(area.x0 + 4.f * scale, l.axes.y1 - line, "0", scale, kDim);
     for (int b = 0; b < h.bins; ++b)
-        for (size_t j = 0; j < h.techniques.size(); ++j)
-            if (h.counts[j][size_t(b)]) c.rect(l.bar(h, b, int(j)), layerColour(int(j)));
+        for (int j = 0; j < h.layers(); ++j)
+            if (h.counts[size_t(j)][size_t(b)]) c.rect(l.bar(h, b, j), layerColour(j));
     c.rectOutline(l.axes, 1.f, kDim);
     // Statistics: the pixel, then each technique's share of the variance, then the largest samples.
     const PixelStatistics& s = p.statistics;
@@ -84,13 +83,22 @@ void drawPixelHistogram(Canvas& c, const Rect& area, const PixelStudy& p, int sc
     y += line;
     c.text(l.text.x0, y, "technique   mean      variance share", scale, kDim);
     y += line;
-    for (size_t j = 0; j < h.techniques.size(); ++j) {
-        const TechniqueStatistics* t = statsOf(p, h.techniques[j]);
-        if (!t) continue;
-        c.rect({l.text.x0, y + 2.f, l.text.x0 + 8.f * scale, y + line - 4.f}, layerColour(int(j)));
+    double otherValue = 0, otherShare = 0;  // the "other" layer: sums over the techniques not named
+    for (const TechniqueStatistics& t : s.techniques)
+        if (t.count > 0 && h.layerOf(t.st) == int(h.techniques.size())) {
+            otherValue += t.value;
+            otherShare += t.share;
+        }
+    for (int j = 0; j < h.layers(); ++j) {
+        c.rect({l.text.x0, y + 2.f, l.text.x0 + 8.f * scale, y + line - 4.f}, layerColour(j));
         char buf[128];
-        std::snprintf(buf, sizeof buf, "%-7s %9.4g %9.3g %5.1f%%", stName(t->st).c_str(), t->value, t->variance,
-                      100.0 * t->share);
+        if (size_t(j) < h.techniques.size()) {
+            const TechniqueStatistics* t = statsOf(p, h.techniques[size_t(j)]);
+            std::snprintf(buf, sizeof buf, "%-7s %9.4g %9.3g %5.1f%%", stName(t->st).c_str(), t->value, t->variance,
+                          100.0 * t->share);
+        } else {
+            std::snprintf(buf, sizeof buf, "%-7s %9.4g %9s %5.1f%%", "other", otherValue, "", 100.0 * otherShare);
+        }
         c.text(l.text.x0 + 12.f * scale, y, buf, scale, kInk);
         y += line;
     }
@@ -106,13 +114,13 @@ void drawPixelHistogram(Canvas& c, const Rect& area, const PixelStudy& p, int sc
 
 int largestInBin(const PixelStudy& p, int bin, int layer) {
     const PixelHistogram& h = p.histogram;
-    if (layer < 0 || size_t(layer) >= h.techniques.size()) return -1;
+    if (layer < 0 || layer >= h.layers()) return -1;
     int best = -1;
     double bestValue = -1;
     for (size_t i = 0; i < p.samples.contributions.size(); ++i) {
         const Contribution& c = p.samples.contributions[i].c;
         const double v = contributionValue(c.weighted);
-        if (c.st == h.techniques[size_t(layer)] && h.binOf(v) == bin && v > bestValue) {
+        if (h.layerOf(c.st) == layer && h.binOf(v) == bin && v > bestValue) {
             best = int(i);
             bestValue = v;
         }
@@ -129,11 +137,11 @@ HistogramHit histogramHit(const HistogramLayout& l, const PixelStudy& p, glm::ve
         }
     const PixelHistogram& h = p.histogram;
     for (int b = 0; b < h.bins; ++b)
-        for (size_t j = 0; j < h.techniques.size(); ++j) {
-            if (!h.counts[j][size_t(b)] || !l.bar(h, b, int(j)).contains(q.x, q.y)) continue;
+        for (int j = 0; j < h.layers(); ++j) {
+            if (!h.counts[size_t(j)][size_t(b)] || !l.bar(h, b, j).contains(q.x, q.y)) continue;
             hit.bin = b;
-            hit.layer = int(j);
-            hit.contribution = largestInBin(p, b, int(j));
+            hit.layer = j;
+            hit.contribution = largestInBin(p, b, j);
             return hit;
         }
     return hit;
