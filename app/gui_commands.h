@@ -27,6 +27,7 @@ struct ScreenshotOptions {
     int width = 0, height = 0;  // window / scene panel size (0: default)
     std::string out;
     bool quiet = false;
+    int pixelStudy = 0;  // > 0: study the pixel over this many samples and inspect its brightest contribution
 };
 
 int guiCommand(const GuiOptions& o);

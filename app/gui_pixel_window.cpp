@@ -56,14 +56,18 @@ bool PixelWindow::runAndWait(const RenderSession& session, glm::ivec2 pixel, int
     return job_.wait(timeout) && job_.status().error.empty();
 }
 
-bool PixelWindow::replay(GuiState& st, int index) const {
-    auto s = study();
-    if (!s || index < 0 || size_t(index) >= s->samples.contributions.size()) return false;
-    const RegionContribution& r = s->samples.contributions[size_t(index)];
-    st.pixel = glm::ivec2(r.sourceX, r.sourceY);
+bool inspectContribution(GuiState& st, const PixelStudy& s, int index) {
+    if (index < 0 || size_t(index) >= s.samples.contributions.size()) return false;
+    const RegionContribution& r = s.samples.contributions[size_t(index)];
+    st.pixel = glm::ivec2(r.sourceX, r.sourceY);  // t <= 1: the pixel whose light subpath made the splat
     st.sample = r.sample;
     st.step = -1;
     return true;
+}
+
+bool PixelWindow::replay(GuiState& st, int index) const {
+    auto s = study();
+    return s && inspectContribution(st, *s, index);
 }
 
 void PixelWindow::frame(GuiState& st, const RenderSession& session, viz::Canvas& canvas,
@@ -75,6 +79,7 @@ void PixelWindow::frame(GuiState& st, const RenderSession& session, viz::Canvas&
     ImVec2 d = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos(ImVec2(d.x * 0.2f, d.y * 0.6f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(d.x * 0.5f, d.y * 0.4f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);  // over the technique grid: opened on demand
     if (ImGui::Begin("Pixel")) {
         controls(st, session, status);
         panels(st, canvas, status);

@@ -20,6 +20,10 @@
 
 namespace pl::app {
 
+// Points the inspector (st.pixel, st.sample) at contribution `index` of the
+// study: the sample that made it, for a splat in its source pixel.
+bool inspectContribution(GuiState& st, const PixelStudy& study, int index);
+
 class PixelWindow {
 public:
     explicit PixelWindow(int threads);

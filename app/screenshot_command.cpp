@@ -10,9 +10,11 @@
 #include "gui_command_line.h"
 #include "gui_commands.h"
 #include "gui_imgui.h"
+#include "gui_pixel_window.h"
 #include "parse_values.h"
 #include "render_flags.h"
 #include "subcommands.h"
+#include "scenes/scene_library.h"
 #include "viz/headless_context.h"
 
 namespace pl::app {
@@ -38,6 +40,23 @@ viz::Rgba8Image drawWindowOffscreen(GuiApp& app, int width, int height, int fram
     return fb.read();
 }
 
+namespace {
+// "go to brightest" of the Pixel window: the inspector shows the sample that
+// made the largest contribution landing in the selected pixel.
+void goToBrightest(GuiState& st, int samples) {
+    if (!st.pixel) throw std::invalid_argument("--go-to-brightest needs --pixel");
+    const Scene scene = scenes::loadScene(st.scene, {st.width, st.height, st.camera, nullptr});
+    PixelStudyRequest q;
+    q.settings = st.settings;
+    q.region = {st.pixel->x, st.pixel->y, 1, 1};
+    q.iterations = samples;
+    const PixelStudy study = studyPixel(scene, q);
+    if (study.statistics.largest.empty())
+        throw std::runtime_error("--go-to-brightest: no contribution lands in the pixel");
+    inspectContribution(st, study, study.statistics.largest[0]);
+}
+}  // namespace
+
 int screenshotCommand(const ScreenshotOptions& o) {
     Panel panel = Panel::Render;
     const bool window = o.panel == "window";
@@ -59,6 +78,7 @@ int screenshotCommand(const ScreenshotOptions& o) {
             "--panel window: Dear ImGui's OpenGL 3 backend (libimgui-dev) loads OpenGL through "
             "libGL/GLX and cannot draw in an OSMesa context; use EGL (PATHLAB_GL=egl) or another --panel");
     GuiState st = o.state;
+    if (o.pixelStudy > 0) goToBrightest(st, o.pixelStudy);
     st.targetSpp = o.spp;
     st.targetSeconds = 0;
     st.paused = false;
@@ -141,6 +161,9 @@ Subcommand addScreenshotCommand(CLI::App& cli) {
         ->check(CLI::IsMember({"srgb", "gamma2.2", "linear", "false-colour"}));
     shot->add_option("--grid", cl->gridKind, "weighted | unweighted | weight")
         ->check(CLI::IsMember({"weighted", "unweighted", "weight"}));
+    shot->add_option("--go-to-brightest", s.pixelStudy,
+                     "N: study --pixel over N samples and inspect its brightest contribution")
+        ->check(CLI::Range(1, 65536));
     shot->add_flag("--quiet", s.quiet, "print nothing but errors");
     return {shot, [cl, shot] { return runScreenshot(*cl, *shot); }};
 }

@@ -5,7 +5,9 @@
 namespace pl {
 
 PixelStudyJob::PixelStudyJob(int threads, bool background)
-    : arena_(threads > 0 ? threads : int(tbb::task_arena::automatic), 0) {  // no slot kept for the UI thread
+    // One slot is kept for a thread that enters the arena (none does: the
+    // study runs on the arena's workers, so `threads` of them are asked for).
+    : arena_(threads > 0 ? threads + 1 : int(tbb::task_arena::automatic), 1) {
     arena_.initialize();
     if (background) priority_ = std::make_unique<BackgroundPriority>(arena_);
 }

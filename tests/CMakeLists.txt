@@ -43,6 +43,9 @@ if(TARGET pathlab_viz)
   # The window under simulated input (xdotool): incremental drawing = full redraw.
   add_test(NAME gui_interaction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_interaction.sh $<TARGET_FILE:pathlab>)
   set_tests_properties(gui_interaction PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  # The Pixel window's "go to brightest" shows the sample `pathlab pixel` lists.
+  add_test(NAME pixel_gui COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_gui.sh $<TARGET_FILE:pathlab>)
+  set_tests_properties(pixel_gui PROPERTIES TIMEOUT 600)
 endif()
 # The tree is formatted as .clang-format says, and no function in renderer/
 # is longer than 100 lines.
