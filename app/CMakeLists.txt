@@ -12,3 +12,8 @@ if(TARGET pathlab_viz)
   target_link_libraries(pathlab PRIVATE pathlab_viz pathlab_session PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS})
   target_compile_definitions(pathlab PRIVATE PATHLAB_HAVE_GUI=1)
 endif()
+# Tours (app/tour*.cpp): the model, its JSON, the built-in tours and the claims,
+# headless, in a library the tests link too; the command and the export are in pathlab.
+add_library(pathlab_tour STATIC tour.cpp tour_json.cpp tour_state.cpp tour_library.cpp tour_render.cpp tour_claims.cpp)
+target_link_libraries(pathlab_tour PUBLIC pathlab_scenes pathlab_analysis pathlab_io pathlab_renderer nlohmann_json::nlohmann_json)
+target_link_libraries(pathlab PRIVATE pathlab_tour)
