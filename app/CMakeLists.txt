@@ -14,6 +14,10 @@ if(TARGET pathlab_viz)
 endif()
 # Tours (app/tour*.cpp): the model, its JSON, the built-in tours and the claims,
 # headless, in a library the tests link too; the command and the export are in pathlab.
-add_library(pathlab_tour STATIC tour.cpp tour_json.cpp tour_state.cpp tour_library.cpp tour_render.cpp tour_claims.cpp)
+add_library(pathlab_tour STATIC tour.cpp tour_json.cpp tour_state.cpp tour_library.cpp tour_render.cpp tour_claims.cpp tour_curves.cpp)
 target_link_libraries(pathlab_tour PUBLIC pathlab_scenes pathlab_analysis pathlab_io pathlab_renderer nlohmann_json::nlohmann_json)
+target_sources(pathlab PRIVATE tour_command.cpp tour_handout.cpp)
 target_link_libraries(pathlab PRIVATE pathlab_tour)
+if(NOT TARGET pathlab_viz)
+  target_sources(pathlab PRIVATE tour_export_render.cpp)  # with the GUI: screenshot_tour.cpp
+endif()

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     cli.require_subcommand(0, 1);
     std::vector<Subcommand> subcommands{addRenderCommand(cli),    addInspectCommand(cli),  addScenesCommand(cli),
                                         addReferenceCommand(cli), addConvergeCommand(cli), addStressCommand(cli)};
+    subcommands.push_back(addTourCommand(cli));
 #ifdef PATHLAB_HAVE_GUI
     subcommands.push_back(addGuiCommand(cli));
     subcommands.push_back(addScreenshotCommand(cli));

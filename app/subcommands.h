@@ -21,6 +21,7 @@ Subcommand addScenesCommand(CLI::App& cli);     // scenes_command.cpp
 Subcommand addReferenceCommand(CLI::App& cli);  // reference_command.cpp
 Subcommand addConvergeCommand(CLI::App& cli);   // converge_command.cpp
 Subcommand addStressCommand(CLI::App& cli);     // stress_command.cpp
+Subcommand addTourCommand(CLI::App& cli);       // tour_command.cpp
 // Built with the GUI only:
 Subcommand addGuiCommand(CLI::App& cli);         // gui_command.cpp
 Subcommand addScreenshotCommand(CLI::App& cli);  // screenshot_command.cpp

@@ -91,6 +91,9 @@ std::string claimText(const Claim& c) {
     if (c.kind == "lowerError")
         return c.a.label + " (" + std::to_string(c.a.spp) + " spp) has a lower relMSE than " + c.b.label + " (" +
                std::to_string(c.b.spp) + " spp)";
+    if (c.kind == "error")
+        return "relMSE against the " + std::string(c.reference == "analytic" ? "closed form" : "converged render") +
+               " is " + bound(c);
     return c.kind;
 }
 

@@ -43,6 +43,7 @@ struct ErrorConfig {
 //               "L S D S E") is sampled by some active technique: `expect` true/false
 //  lowerError   relMSE of `a` is lower than relMSE of `b` against `reference`:
 //               their ratio below `below` (1)
+//  error        relMSE of the step's render against `reference` over `region`, below `below`
 struct Claim {
     std::string kind;
     std::string text;  // the statement as a sentence; generated from the fields when empty

@@ -4,8 +4,6 @@
 #include <cstdio>
 #include <memory>
 #include "analysis/error_metrics.h"
-#include "analysis/reference_file.h"
-#include "scenes/scene_library.h"
 #include "tour_render.h"
 
 namespace pl::app {
@@ -126,20 +124,22 @@ StepSetup patched(const nlohmann::json& state, const nlohmann::json& patch) {
     return stepSetup(s);
 }
 
+std::string referenceName(const Claim& c) {
+    return c.reference == "analytic" ? std::string("the closed form")
+                                     : "BPT " + std::to_string(c.referenceSpp) + " spp";
+}
+
+void error(const Claim& c, const StepRender& r, const StepSetup& base, const CheckSettings& chk, int threads,
+           ClaimResult& res) {
+    const Image ref = referenceImage(c.reference, c.referenceSpp, base, chk.width, chk.height, threads);
+    res.value = errorMetrics(crop(r.film().image(), c.region), crop(ref, c.region)).relMse;
+    res.detail = "against " + referenceName(c);
+    compare(res, c);
+}
+
 // relMSE of a against b over the region, against the reference: ratio a / b.
 void lowerError(const Claim& c, const nlohmann::json& state, const CheckSettings& chk, int threads, ClaimResult& res) {
-    const StepSetup base = stepSetup(state);
-    Image ref;
-    if (c.reference == "analytic") {
-        Scene scene = scenes::loadScene(base.scene, chk.width, chk.height);
-        ref = loadReferenceFor("analytic", scene, base.scene, base.settings.maxLength, false).image;
-    } else {
-        StepSetup rs = base;
-        rs.settings = RenderSettings{};
-        rs.settings.maxLength = base.settings.maxLength;
-        rs.settings.seed = base.settings.seed + 7919;  // independent of the compared renders
-        ref = renderStep(rs, chk.width, chk.height, c.referenceSpp, false, threads)->film().image();
-    }
+    const Image ref = referenceImage(c.reference, c.referenceSpp, stepSetup(state), chk.width, chk.height, threads);
     double err[2];
     for (int i = 0; i < 2; ++i) {
         const ErrorConfig& e = i == 0 ? c.a : c.b;
@@ -147,9 +147,8 @@ void lowerError(const Claim& c, const nlohmann::json& state, const CheckSettings
         err[i] = errorMetrics(crop(r->film().image(), c.region), crop(ref, c.region)).relMse;
     }
     res.value = err[1] > 0 ? err[0] / err[1] : INFINITY;
-    res.detail =
-        "relMSE " + c.a.label + " " + fmt(err[0]) + ", " + c.b.label + " " + fmt(err[1]) + " against " +
-        (c.reference == "analytic" ? std::string("the closed form") : "BPT " + std::to_string(c.referenceSpp) + " spp");
+    res.detail = "relMSE " + c.a.label + " " + fmt(err[0]) + ", " + c.b.label + " " + fmt(err[1]) + " against " +
+                 referenceName(c);
     res.bound = "< " + fmt(*c.below);
     res.pass = res.value < *c.below;
 }
@@ -186,6 +185,7 @@ std::vector<ClaimResult> evaluateClaims(const Tour& tour, size_t i, int threads)
         if (c.kind == "contributes") contributes(c, *r, res);
         if (c.kind == "weightedSum") weightedSum(c, *r, res);
         if (c.kind == "coverage") coverage(c, r->plan(), res);
+        if (c.kind == "error") error(c, *r, setup, chk, threads, res);
         if (c.kind == "lowerError") lowerError(c, state, chk, threads, res);
         out.push_back(res);
     }

@@ -273,7 +273,7 @@ json claimToJson(const Claim& c) {
     json j{{"kind", c.kind}};
     if (!c.text.empty()) j["text"] = c.text;
     const bool region = c.region.x0 != 0 || c.region.y0 != 0 || c.region.x1 != 1 || c.region.y1 != 1;
-    if (region && (c.kind == "regionMean" || c.kind == "lowerError"))
+    if (region && (c.kind == "regionMean" || c.kind == "lowerError" || c.kind == "error"))
         j["region"] = {c.region.x0, c.region.y0, c.region.x1, c.region.y1};
     if (c.kind == "regionMean" && c.image.technique)
         j["image"] = {{"technique", {c.image.technique->first, c.image.technique->second}}, {"kind", c.image.kind}};
@@ -288,6 +288,8 @@ json claimToJson(const Claim& c) {
     if (c.kind == "lowerError") {
         for (const ErrorConfig* e : {&c.a, &c.b})
             j[e == &c.a ? "a" : "b"] = {{"label", e->label}, {"state", e->state}, {"spp", e->spp}};
+    }
+    if (c.kind == "lowerError" || c.kind == "error") {
         j["reference"] = c.reference;
         j["referenceSpp"] = c.referenceSpp;
     }

@@ -21,6 +21,12 @@ struct StepRender {
 std::unique_ptr<StepRender> renderStep(const StepSetup& setup, int width, int height, int spp, bool techniqueImages,
                                        int threads = 0);
 
+// A claim's reference at width x height: "analytic" the scene's closed form,
+// "converged" BPT (power heuristic, every technique) at referenceSpp with a
+// seed independent of the measured renders'.
+Image referenceImage(const std::string& reference, int referenceSpp, const StepSetup& base, int width, int height,
+                     int threads = 0);
+
 // The film's image kind by its name (weighted, unweighted, weight).
 Film::TechniqueImage techniqueImageKind(const std::string& name);
 

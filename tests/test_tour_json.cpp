@@ -219,7 +219,7 @@ TEST(TourJson, ErrorsNameTheStepAndTheField) {
         {withStep0({{"claims", {{{"text", "t"}}}}}), "step 1 'one': 'claims[0].kind': missing"},
         {withStep0({{"claims", {{{"kind", "brighter"}}}}}),
          "step 1 'one': 'claims[0].kind': unknown claim kind 'brighter' (use regionMean, contributes, weightedSum, "
-         "coverage, lowerError)"},
+         "coverage, lowerError, error)"},
         {withStep0({{"claims", {{{"kind", "regionMean"}}}}}),
          "step 1 'one': 'claims[0].below': missing (give below or above)"},
         {withStep0({{"claims", {{{"kind", "regionMean"}, {"below", 1}, {"above", 0}}}}}),
