@@ -21,3 +21,9 @@ target_link_libraries(pathlab PRIVATE pathlab_tour)
 if(NOT TARGET pathlab_viz)
   target_sources(pathlab PRIVATE tour_export_render.cpp)  # with the GUI: screenshot_tour.cpp
 endif()
+# libFuzzer target for the tour reader (scripts/fuzz.sh): the reader's sources instrumented.
+if(PATHLAB_FUZZ)
+  add_executable(fuzz_tour_parser fuzz_tour_parser.cpp tour.cpp tour_json.cpp tour_state.cpp)
+  target_compile_options(fuzz_tour_parser PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  target_link_libraries(fuzz_tour_parser PRIVATE pathlab_renderer nlohmann_json::nlohmann_json -fsanitize=fuzzer,address,undefined)
+endif()
