@@ -124,22 +124,38 @@ StepSetup patched(const nlohmann::json& state, const nlohmann::json& patch) {
     return stepSetup(s);
 }
 
+// The claim's reference, rendered once per cache.
+Image cachedReference(const Claim& c, const StepSetup& base, const CheckSettings& chk, int threads,
+                      ReferenceCache* cache) {
+    const std::string key = c.reference + " " + std::to_string(c.referenceSpp) + " " + base.scene + " " + base.camera +
+                            " " + std::to_string(base.settings.maxLength) + " " + std::to_string(base.settings.seed) +
+                            " " + std::to_string(chk.width) + "x" + std::to_string(chk.height);
+    if (cache) {
+        auto it = cache->find(key);
+        if (it != cache->end()) return it->second;
+    }
+    Image ref = referenceImage(c.reference, c.referenceSpp, base, chk.width, chk.height, threads);
+    if (cache) (*cache)[key] = ref;
+    return ref;
+}
+
 std::string referenceName(const Claim& c) {
     return c.reference == "analytic" ? std::string("the closed form")
                                      : "BPT " + std::to_string(c.referenceSpp) + " spp";
 }
 
 void error(const Claim& c, const StepRender& r, const StepSetup& base, const CheckSettings& chk, int threads,
-           ClaimResult& res) {
-    const Image ref = referenceImage(c.reference, c.referenceSpp, base, chk.width, chk.height, threads);
+           ReferenceCache* cache, ClaimResult& res) {
+    const Image ref = cachedReference(c, base, chk, threads, cache);
     res.value = errorMetrics(crop(r.film().image(), c.region), crop(ref, c.region)).relMse;
     res.detail = "against " + referenceName(c);
     compare(res, c);
 }
 
 // relMSE of a against b over the region, against the reference: ratio a / b.
-void lowerError(const Claim& c, const nlohmann::json& state, const CheckSettings& chk, int threads, ClaimResult& res) {
-    const Image ref = referenceImage(c.reference, c.referenceSpp, stepSetup(state), chk.width, chk.height, threads);
+void lowerError(const Claim& c, const nlohmann::json& state, const CheckSettings& chk, int threads,
+                ReferenceCache* cache, ClaimResult& res) {
+    const Image ref = cachedReference(c, stepSetup(state), chk, threads, cache);
     double err[2];
     for (int i = 0; i < 2; ++i) {
         const ErrorConfig& e = i == 0 ? c.a : c.b;
@@ -154,7 +170,7 @@ void lowerError(const Claim& c, const nlohmann::json& state, const CheckSettings
 }
 
 bool needsRender(const Claim& c) {
-    return c.kind == "regionMean" || c.kind == "contributes" || c.kind == "weightedSum";
+    return c.kind == "regionMean" || c.kind == "contributes" || c.kind == "weightedSum" || c.kind == "error";
 }
 bool needsTechniqueImages(const Claim& c) {
     return c.kind == "contributes" || c.kind == "weightedSum" || (c.kind == "regionMean" && c.image.technique);
@@ -162,7 +178,7 @@ bool needsTechniqueImages(const Claim& c) {
 
 }  // namespace
 
-std::vector<ClaimResult> evaluateClaims(const Tour& tour, size_t i, int threads) {
+std::vector<ClaimResult> evaluateClaims(const Tour& tour, size_t i, int threads, ReferenceCache* cache) {
     const TourStep& step = tour.steps.at(i);
     const nlohmann::json state = resolvedState(tour, i);
     const StepSetup setup = stepSetup(state);
@@ -185,8 +201,8 @@ std::vector<ClaimResult> evaluateClaims(const Tour& tour, size_t i, int threads)
         if (c.kind == "contributes") contributes(c, *r, res);
         if (c.kind == "weightedSum") weightedSum(c, *r, res);
         if (c.kind == "coverage") coverage(c, r->plan(), res);
-        if (c.kind == "error") error(c, *r, setup, chk, threads, res);
-        if (c.kind == "lowerError") lowerError(c, state, chk, threads, res);
+        if (c.kind == "error") error(c, *r, setup, chk, threads, cache, res);
+        if (c.kind == "lowerError") lowerError(c, state, chk, threads, cache, res);
         out.push_back(res);
     }
     return out;

@@ -27,8 +27,9 @@ int listTours() {
 // Every claim of the tour, one line each; the number that failed.
 int checkTour(const Tour& tour, const std::string& name, int threads) {
     int claims = 0, failed = 0;
+    ReferenceCache references;
     for (size_t i = 0; i < tour.steps.size(); ++i)
-        for (const ClaimResult& r : evaluateClaims(tour, i, threads)) {
+        for (const ClaimResult& r : evaluateClaims(tour, i, threads, &references)) {
             std::printf("%s: %s\n", name.c_str(), formatClaimResult(r).c_str());
             std::fflush(stdout);
             ++claims;

@@ -130,9 +130,18 @@ Claim readClaim(const JsonFields& f) {
         c.referenceSpp = f.integer("referenceSpp", c.referenceSpp, 1, 1 << 20);
         c.region = readRegion(f);
         c.below = f.number("below", 1, 0, 1e30);
+    } else if (c.kind == "error") {
+        f.onlyKeys({"kind", "text", "reference", "referenceSpp", "region", "below"});
+        c.reference = f.string("reference", c.reference);
+        if (c.reference != "analytic" && c.reference != "converged")
+            f.fail("reference", "unknown reference '" + c.reference + "' (use analytic, converged)");
+        c.referenceSpp = f.integer("referenceSpp", c.referenceSpp, 1, 1 << 20);
+        c.region = readRegion(f);
+        if (!f.has("below")) f.fail("below", "missing");
+        c.below = f.number("below", 1, 0, 1e30);
     } else {
-        f.fail("kind",
-               "unknown claim kind '" + c.kind + "' (use regionMean, contributes, weightedSum, coverage, lowerError)");
+        f.fail("kind", "unknown claim kind '" + c.kind +
+                           "' (use regionMean, contributes, weightedSum, coverage, lowerError, error)");
     }
     return c;
 }
