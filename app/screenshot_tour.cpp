@@ -1,6 +1,7 @@
 // The pictures of `pathlab tour --export` in GUI builds: each step's focused
 // panel drawn headless as the window draws it (the screenshot's GuiApp), and
-// for an error step the step's error curves (tour_curves.h) as a log-log plot.
+// for an error step the step's error curves (tour_curves.h) at its check size,
+// the renders its claims measure, as a log-log plot.
 #include <filesystem>
 #include "gui_app.h"
 #include "scenes/scene_library.h"
@@ -74,7 +75,8 @@ ExportedStep exportStepImage(const Tour& tour, size_t i, const ExportOptions& o,
     ExportedStep out{png, drawnPanel(tour, i), st.targetSpp};
     const std::string path = (std::filesystem::path(o.dir) / png).string();
     if (out.panel == "error") {
-        auto curves = stepErrorCurves(tour, i, st.width, st.height, o.threads);
+        const CheckSettings chk = checkSettings(tour, i);  // the claims' own renders: the same numbers
+        auto curves = stepErrorCurves(tour, i, chk.width, chk.height, o.threads);
         if (!curves.empty()) {
             out.spp = int(curves.back().points.back().spp);
             viz::writePng(path, errorPlot(curves));

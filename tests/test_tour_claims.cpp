@@ -167,7 +167,9 @@ TEST(BuiltinTours, EveryStepRenders) {
                 sum += v;
             }
             // Only the step that switches every technique off is black.
-            if (s.settings.techniques != "s0" || s.scene != "sds") EXPECT_GT(sum, 0.0) << e.name << " step " << i + 1;
+            if (s.settings.techniques != "s0" || s.scene != "sds") {
+                EXPECT_GT(sum, 0.0) << e.name << " step " << i + 1;
+            }
         }
     }
 }
