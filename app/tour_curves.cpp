@@ -14,7 +14,7 @@ std::vector<TourCurve> stepErrorCurves(const Tour& tour, size_t i, int width, in
             nlohmann::json s = state;
             s.merge_patch(e->state);
             auto r = renderStep(stepSetup(s), width, height, 0, false, threads);
-            TourCurve curve{e->label + " (" + std::to_string(e->spp) + " spp marked)", {}};
+            TourCurve curve{e->label + " (1.." + std::to_string(2 * e->spp) + " spp)", {}};
             for (uint64_t n = 1; n <= uint64_t(2 * e->spp); ++n) {
                 r->renderer->renderIteration();
                 if ((n & (n - 1)) == 0 || n == uint64_t(e->spp) || n == uint64_t(2 * e->spp))
