@@ -98,6 +98,7 @@ ConvergenceRun runConvergence(const Scene& scene, const ConvergenceConfig& confi
     size_t next = 0;
     while (next < schedule.size()) {
         r.renderIteration();
+        if (opt.onIteration) opt.onIteration(r.seconds(), r.film().iterations());
         const double progress = timed ? r.seconds() : double(r.film().iterations());
         if (progress < schedule[next]) continue;
         Checkpoint cp;

@@ -70,7 +70,8 @@ struct ConvergenceRun {
 struct ConvergenceRunOptions {
     int threads = 0;
     bool perTechnique = false;
-    std::function<void(const Checkpoint&)> onCheckpoint;  // progress
+    std::function<void(const Checkpoint&)> onCheckpoint;            // progress
+    std::function<void(double seconds, uint64_t spp)> onIteration;  // after every iteration (a progress line)
 };
 
 ConvergenceRun runConvergence(const Scene& scene, const ConvergenceConfig& config, const ReferenceImages& ref,

@@ -15,6 +15,7 @@ struct RenderOptions {
     int threads = 0;
     std::string out, techniqueImages, stats;
     bool quiet = false;
+    bool noDefaultLight = false;  // refuse a glTF scene without light instead of adding the default light
 };
 
 // render_command.cpp

@@ -24,6 +24,7 @@
 #include "analysis/convergence.h"
 #include "analysis/reference_file.h"
 #include "convergence_commands.h"
+#include "progress_line.h"
 #include "render_flags.h"
 #include "analysis/analytic_reference.h"
 #include "analysis/convergence.h"
@@ -134,10 +135,16 @@ struct ConfigOutcome {
 };
 
 // Every run of one configuration, with its progress: every checkpoint on a terminal, the end of each run otherwise.
+// The progress line: configuration and run, the share of all runs done.
+struct ConvergeProgress {
+    ProgressLine line;
+    int config = 0, configs = 0;
+};
+
 ConfigOutcome runConfiguration(const ConvergeOptions& co, const Scene& scene, const ConvergenceConfig& cfg,
-                               const ReferenceImages& ref, const ConvergenceBudget& budget, RunFiles& files) {
+                               const ReferenceImages& ref, const ConvergenceBudget& budget, RunFiles& files,
+                               ConvergeProgress& progress) {
     const RenderOptions& o = co.render;
-    const bool tty = isatty(fileno(stderr));
     TechniquePlan plan(scene, o.settings.maxLength, techniqueMask(cfg.settings));
     for (int k : plan.uncoveredLengths())
         std::fprintf(stderr, "pathlab: warning: %s samples no path of length k=%d: its light is missing (bias)\n",
@@ -148,25 +155,31 @@ ConfigOutcome runConfiguration(const ConvergeOptions& co, const Scene& scene, co
         ConvergenceRunOptions ro;
         ro.threads = o.threads;
         ro.perTechnique = co.perTechnique;
-        if (!o.quiet && tty)
-            ro.onCheckpoint = [&](const Checkpoint& cp) {
-                std::fprintf(stderr, "\r  %-24s run %d/%d: %7.2f s %6llu spp relMSE %.3e   ", cfg.label.c_str(),
-                             run + 1, co.runs, cp.seconds, (unsigned long long)cp.spp, cp.error.relMse);
-                std::fflush(stderr);
-            };
+        const int unit = progress.config * co.runs + run, units = progress.configs * co.runs;
+        double relMse = -1;  // at the last checkpoint
+        ro.onCheckpoint = [&relMse](const Checkpoint& cp) { relMse = cp.error.relMse; };
+        ro.onIteration = [&, unit, units](double seconds, uint64_t spp) {
+            if (!progress.line.drawing()) return;
+            const double inRun = budget.seconds > 0 ? seconds / budget.seconds : double(spp) / budget.spp;
+            char what[160];
+            std::snprintf(what, sizeof what, "converge %s (%d/%d) run %d/%d: %llu spp", cfg.label.c_str(),
+                          progress.config + 1, progress.configs, run + 1, co.runs, (unsigned long long)spp);
+            std::string text = what;
+            if (relMse >= 0) {
+                std::snprintf(what, sizeof what, ", relMSE %.3e", relMse);
+                text += what;
+            }
+            progress.line.show((unit + std::min(1.0, inRun)) / units, text);
+        };
         const uint64_t seed = o.settings.seed + uint64_t(run);
         ConvergenceRun r = runConvergence(scene, cfg, ref, budget, seed, ro);
-        if (!o.quiet && !tty && !r.points.empty())
-            std::fprintf(stderr, "  %-24s run %d/%d: %.2f s, %llu spp, relMSE %.3e\n", cfg.label.c_str(), run + 1,
-                         co.runs, r.points.back().seconds, (unsigned long long)r.points.back().spp,
-                         r.points.back().error.relMse);
         writeRunRows(files, cfg.label, run, seed, r);
         out.total.nan += r.counters.nan;
         out.total.inf += r.counters.inf;
         out.total.negative += r.counters.negative;
         runs.push_back(std::move(r));
     }
-    if (!o.quiet && tty) std::fprintf(stderr, "\n");
+    progress.line.finish();
     out.series = summarise(cfg.label, runs);
     if (co.perTechnique)
         for (const ConvergenceRun& r : runs)
@@ -324,6 +337,7 @@ int convergeCommand(const ConvergeOptions& co) {
     lo.width = o.width;
     lo.height = o.height;
     lo.camera = o.camera;
+    lo.defaultLight = !o.noDefaultLight;
     Scene scene = scenes::loadScene(o.scene, lo);
     const int K = o.settings.maxLength;
     const std::vector<ConvergenceConfig> configs = parseConfigurations(co.algos, o.settings);
@@ -335,8 +349,12 @@ int convergeCommand(const ConvergeOptions& co) {
     budget.spp = o.seconds > 0 ? 0 : uint64_t(o.spp);
     budget.checkpoints = co.checkpoints;
     std::vector<ConfigOutcome> outcomes;
-    for (const ConvergenceConfig& cfg : configs)
-        outcomes.push_back(runConfiguration(co, scene, cfg, ref, budget, files));
+    ConvergeProgress progress{ProgressLine(!o.quiet)};
+    progress.configs = int(configs.size());
+    for (const ConvergenceConfig& cfg : configs) {
+        outcomes.push_back(runConfiguration(co, scene, cfg, ref, budget, files, progress));
+        ++progress.config;
+    }
     if (!files.csv) throw std::runtime_error(files.csvPath + ": cannot write");
     writeSummary(co.outDir, outcomes);
     printTable(co, scene, ref, outcomes);
@@ -382,6 +400,7 @@ Subcommand addConvergeCommand(CLI::App& cli) {
     converge->add_option("--exposure", c.exposure,
                          "exposure of the equal-time sheet in stops (default: the reference's 95th percentile at 0.8)");
     converge->add_flag("--rr", o.settings.russianRoulette, "Russian roulette in every configuration");
+    converge->add_flag("--no-default-light", o.noDefaultLight, "refuse a glTF scene that has no light");
     converge->add_flag("--per-technique", c.perTechnique,
                        "also the error of every unweighted (s,t) image (techniques.csv)");
     converge->add_flag("--quiet", o.quiet, "print only the table");

@@ -14,7 +14,7 @@
 namespace pl::app {
 
 int inspectCommand(const RenderOptions& o, int px, int py, uint64_t sample, bool json) {
-    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr});
+    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr, !o.noDefaultLight});
     BidirectionalIntegrator integ(scene, o.settings);
     if (px < 0 || py < 0 || px >= scene.camera.width() || py >= scene.camera.height())
         throw std::runtime_error("pixel " + std::to_string(px) + "," + std::to_string(py) + " is outside the " +

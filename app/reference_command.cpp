@@ -13,6 +13,7 @@
 #include "analysis/analytic_reference.h"
 #include "analysis/reference_file.h"
 #include "convergence_commands.h"
+#include "progress_line.h"
 #include "render_flags.h"
 #include "analysis/analytic_reference.h"
 #include "renderer/progressive_renderer.h"
@@ -22,15 +23,6 @@
 namespace pl::app {
 
 namespace {
-
-void progressBar(double fraction, double seconds, double total, uint64_t spp, const ReferenceNoise& n) {
-    const int width = 30, filled = int(std::min(1.0, fraction) * width);
-    std::fprintf(stderr, "\rreference [%s%s] %3d%% %6.1f/%.1f s %6llu spp  mean rel. SE %.3g%%  relMSE floor %.2e ",
-                 std::string(size_t(filled), '#').c_str(), std::string(size_t(width - filled), '.').c_str(),
-                 int(std::min(1.0, fraction) * 100), seconds, total, (unsigned long long)spp, 100 * n.meanRelativeSe,
-                 n.relMseFloor);
-    std::fflush(stderr);
-}
 
 // Fail before a long render, not after it.
 void checkReferenceOutput(const std::string& out) {
@@ -64,23 +56,25 @@ int writeClosedForm(const ReferenceOptions& ro, const Scene& scene, const Analyt
     return 0;
 }
 
-// Renders for --time seconds with a progress line: 5 times a second on a terminal, every 10 s into a file.
+// Renders for --time seconds (or --spp samples) with a progress line on a terminal
+// (progress_line.h): spp so far and the remaining noise, 5 times a second.
 void renderWithProgress(ProgressiveRenderer& r, const RenderOptions& o) {
-    const bool tty = isatty(fileno(stderr));
-    auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(10);
+    ProgressLine progress(!o.quiet);
+    auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
     for (;;) {
         r.renderIteration();
+        const uint64_t spp = r.film().iterations();
+        const double fraction = o.seconds > 0 ? r.seconds() / o.seconds : double(spp) / o.spp;
+        if (fraction >= 1) break;
         const auto now = std::chrono::steady_clock::now();
-        const bool done = r.seconds() >= o.seconds;
-        if (!o.quiet && (done || now - lastPrint > std::chrono::milliseconds(tty ? 200 : 10000))) {
-            const ReferenceNoise noise = referenceNoise(r.film().image(), r.film().standardError());
-            progressBar(r.seconds() / o.seconds, r.seconds(), o.seconds, r.film().iterations(), noise);
-            if (!tty) std::fprintf(stderr, "\n");
-            lastPrint = now;
-        }
-        if (done) break;
+        if (!progress.drawing() || now - last < std::chrono::milliseconds(200)) continue;
+        last = now;
+        const ReferenceNoise n = referenceNoise(r.film().image(), r.film().standardError());
+        char what[128];
+        std::snprintf(what, sizeof what, "reference %llu spp, mean rel. SE %.3g%%, relMSE floor %.2e",
+                      (unsigned long long)spp, 100 * n.meanRelativeSe, n.relMseFloor);
+        progress.show(fraction, what, true);
     }
-    if (!o.quiet && tty) std::fprintf(stderr, "\n");
 }
 
 // The reference's part of each length k: the sum of its weighted technique images of that length.
@@ -169,6 +163,7 @@ int referenceCommand(const ReferenceOptions& ro) {
     lo.width = o.width;
     lo.height = o.height;
     lo.camera = o.camera;
+    lo.defaultLight = !o.noDefaultLight;
     Scene scene = scenes::loadScene(o.scene, lo);
     nlohmann::json info = {{"scene", o.scene}, {"width", scene.camera.width()}, {"height", scene.camera.height()}};
     std::optional<AnalyticReference> analytic;
@@ -187,7 +182,10 @@ Subcommand addReferenceCommand(CLI::App& cli) {
     CLI::App* reference =
         cli.add_subcommand("reference", "render a reference image (or write the closed form) for error measurements");
     addRenderFlags(*reference, o->flags);
-    reference->add_option("--time", r.seconds, "render for SECONDS")->check(CLI::PositiveNumber)->required();
+    auto* time = reference->add_option("--time", r.seconds, "render for SECONDS")->check(CLI::PositiveNumber);
+    reference->add_option("--spp", r.spp, "render N samples per pixel instead of --time (reproducible)")
+        ->check(CLI::Range(1, 1 << 30))
+        ->excludes(time);
     reference->add_option("--out", r.out, "reference image (.exr); REF.json next to it says how it was made")
         ->required();
     reference->add_option("--threads", r.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
@@ -195,9 +193,11 @@ Subcommand addReferenceCommand(CLI::App& cli) {
                         "also REF_k<k>.exr: the part of each path length (per-technique errors)");
     reference->add_flag("--render", o->reference.forceRender, "render even when the scene has a closed form");
     reference->add_flag("--quiet", r.quiet, "no progress bar");
-    return {reference, [o] {
+    return {reference, [o, reference] {
                 ReferenceOptions ro = o->reference;
                 ro.render = resolveRenderFlags(o->flags);
+                if (ro.render.seconds <= 0 && reference->get_option("--spp")->count() == 0)
+                    throw std::invalid_argument("reference: give --time SECONDS (or --spp N)");
                 return referenceCommand(ro);
             }};
 }

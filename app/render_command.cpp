@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "render_flags.h"
 #include "io/render_output.h"
+#include "progress_line.h"
 #include "scenes/scene_library.h"
 #include "subcommands.h"
 
@@ -48,16 +49,21 @@ int renderCommand(const RenderOptions& o) {
         if (ext != ".exr" && ext != ".pfm" && ext != ".hdr" && ext != ".png")
             throw std::runtime_error(o.out + ": unknown image format (use .exr, .pfm, .hdr or .png)");
     }
-    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr});
+    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr, !o.noDefaultLight});
     ProgressiveRenderer r(scene, o.settings, !o.techniqueImages.empty(), o.threads);
     const TechniquePlan& plan = r.integrator().plan();
     warnUncovered(plan);
     auto start = std::chrono::steady_clock::now();
+    ProgressLine progress(!o.quiet);
     for (;;) {
         r.renderIteration();
         double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (o.seconds > 0 ? el >= o.seconds : int(r.film().iterations()) >= o.spp) break;
+        const int spp = int(r.film().iterations());
+        if (o.seconds > 0 ? el >= o.seconds : spp >= o.spp) break;
+        progress.show(o.seconds > 0 ? el / o.seconds : double(spp) / o.spp,
+                      "render " + std::to_string(spp) + (o.seconds > 0 ? "" : "/" + std::to_string(o.spp)) + " spp");
     }
+    progress.finish();
     const Film& film = r.film();
     const double samples = double(film.iterations()) * film.width() * film.height();
     SampleCounters c = film.counters(-1);

@@ -13,7 +13,7 @@ struct RenderFlags {
     std::string algo = "bpt", mis = "power", size;  // text until resolveRenderFlags
 };
 
-// --scene --camera --algo --mis --max-length --size --seed --techniques --rr --explicit-mis
+// --scene --camera --algo --mis --max-length --size --seed --techniques --rr --explicit-mis --no-default-light
 void addRenderFlags(CLI::App& command, RenderFlags& flags);
 
 // The options with algorithm, heuristic and size read from their text, the

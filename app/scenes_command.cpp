@@ -14,6 +14,11 @@ namespace pl::app {
 int scenesCommand(const std::string& techniquesOf, int maxLength) {
     if (techniquesOf.empty()) {
         for (auto& e : scenes::builtinScenes()) std::printf("%-26s %s\n", e.name.c_str(), e.summary.c_str());
+        const std::string assets = scenes::assetsDir();
+        if (assets.empty())
+            std::printf("(no assets directory found: set PATHLAB_ASSETS to list the classroom scenes)\n");
+        else
+            std::printf("(classroom scenes from %s/scenes)\n", assets.c_str());
         return 0;
     }
     Scene scene = scenes::loadScene(techniquesOf, 16, 16);

@@ -33,6 +33,7 @@
 #include "analysis/sample_audit.h"
 #include "convergence_commands.h"
 #include "io/image_file.h"
+#include "progress_line.h"
 #include "scenes/scene_library.h"
 #include "subcommands.h"
 
@@ -214,11 +215,22 @@ std::vector<StressCase> chooseCases(const std::vector<StressCase>& cases, const 
     return chosen;
 }
 
+int configSpp(const StressCase& c, const StressConfig& cfg, const StressOptions& o) {
+    return cfg.fixedSpp > 0 ? cfg.fixedSpp : (o.longMode ? 8 * c.spp : c.spp) * cfg.sppScale;
+}
+
+// The progress line: the configuration being rendered, the share of all samples done.
+struct StressProgress {
+    ProgressLine line;
+    double done = 0, total = 0;  // samples per pixel over all configurations to run
+    int config = 0, configs = 0;
+};
+
 // One configuration rendered with the sample audit.
 ConfigResult renderAudited(const Scene& scene, const StressCase& c, const StressConfig& cfg, const StressOptions& o) {
     ConfigResult r;
     r.config = cfg;
-    r.spp = cfg.fixedSpp > 0 ? cfg.fixedSpp : (o.longMode ? 8 * c.spp : c.spp) * cfg.sppScale;
+    r.spp = configSpp(c, cfg, o);
     BidirectionalIntegrator integ(scene, cfg.settings);
     Film film(scene.camera.width(), scene.camera.height(), &integ.plan(), false);
     auto t0 = std::chrono::steady_clock::now();
@@ -303,7 +315,7 @@ bool algorithmsAgree(const StressCase& c, const std::vector<ConfigResult>& resul
 }
 
 // One case: every configuration audited, then checked against the closed form or each other. True when it passes.
-bool runCase(const StressCase& c, const std::string& dir, const StressOptions& o) {
+bool runCase(const StressCase& c, const std::string& dir, const StressOptions& o, StressProgress& progress) {
     const std::string file = dir + "/" + c.name + ".gltf";
     Scene scene = scenes::loadScene(file);
     std::printf("\n== %s: %s\n", c.name.c_str(), scene.description.c_str());
@@ -319,7 +331,13 @@ bool runCase(const StressCase& c, const std::string& dir, const StressOptions& o
     std::vector<ConfigResult> results;
     for (const StressConfig& cfg : c.configs) {
         if (cfg.longOnly && !o.longMode) continue;
+        progress.line.show(progress.done / progress.total,
+                           "stress " + c.name + ": " + cfg.label + " (" + std::to_string(++progress.config) + "/" +
+                               std::to_string(progress.configs) + ")",
+                           true);
         ConfigResult r = renderAudited(scene, c, cfg, o);
+        progress.done += r.spp;
+        progress.line.finish();
         const SampleAudit& a = r.audit;
         bool ok = a.finite() && a.weightSumDeviation <= kWeightTolerance && a.recursiveDeviation <= kWeightTolerance;
         const ClosedFormCheck check = analytic ? checkClosedForm(c, r, *analytic) : ClosedFormCheck{};
@@ -342,6 +360,17 @@ int stressCommand(const StressOptions& o) {
         for (const StressCase& c : cases) {
             Scene sc = scenes::loadScene(stressDir() + "/" + c.name + ".gltf", 8, 8);
             std::printf("%-24s %s\n", c.name.c_str(), sc.description.c_str());
+            std::string configs;
+            for (const StressConfig& cfg : c.configs) {
+                StressOptions shortMode, longMode;
+                longMode.longMode = true;
+                configs += (configs.empty() ? "" : ", ") + cfg.label + " " +
+                           (cfg.longOnly ? "--long only, " + std::to_string(configSpp(c, cfg, longMode))
+                                         : std::to_string(configSpp(c, cfg, shortMode)) + " (--long " +
+                                               std::to_string(configSpp(c, cfg, longMode)) + ")") +
+                           " spp";
+            }
+            std::printf("%-24s %s\n", "", configs.c_str());
         }
         return 0;
     }
@@ -357,8 +386,12 @@ int stressCommand(const StressOptions& o) {
         "pathlab stress (%s mode): %zu cases; limits: NaN/Inf/negative = 0, |sum w - 1| and |w_rec - w_exp| <= %g, "
         "mean z^2 <= %g, |aggregate z| <= %g\n",
         o.longMode ? "long" : "short", cases.size(), kWeightTolerance, kMeanZ2Limit, kAggregateZLimit);
+    StressProgress progress{ProgressLine(true)};
     for (const StressCase& c : cases)
-        if (!runCase(c, dir, o)) ++failed;
+        for (const StressConfig& cfg : c.configs)
+            if (!cfg.longOnly || o.longMode) progress.total += configSpp(c, cfg, o), ++progress.configs;
+    for (const StressCase& c : cases)
+        if (!runCase(c, dir, o, progress)) ++failed;
     std::printf("\npathlab stress: %zu cases, %d failed\n", cases.size(), failed);
     return failed ? 1 : 0;
 }

@@ -5,6 +5,7 @@
 #include <stb/stb_image_write.h>
 #include <tinyexr.h>
 #include "renderer/srgb.h"
+#include "rgbe_file.h"
 
 namespace pl {
 
@@ -77,8 +78,10 @@ Image readImage(const std::string& path) {
         for (int y = img.height - 1; y >= 0; --y)
             f.read(reinterpret_cast<char*>(&img.rgb[size_t(y) * img.width * 3]), std::streamsize(img.width) * 12);
         if (!f) throw std::runtime_error(path + ": truncated PFM file");
+    } else if (ext == "hdr") {
+        img = readRgbe(path);
     } else {
-        throw std::runtime_error(path + ": unknown image format (use .exr or .pfm)");
+        throw std::runtime_error(path + ": unknown image format (use .exr, .pfm or .hdr)");
     }
     return img;
 }

@@ -8,6 +8,6 @@ namespace pl {
 
 // Throws std::runtime_error("FILE: reason") on failure.
 void writeImage(const std::string& path, const Image& img, float exposure = 1.f);
-Image readImage(const std::string& path);  // .exr or .pfm
+Image readImage(const std::string& path);  // .exr, .pfm or .hdr (rgbe_file.h)
 
 }  // namespace pl

@@ -3,7 +3,7 @@ option(PATHLAB_FUZZ "Build the libFuzzer target for the glTF loader (clang only)
 set(PATHLAB_SCENES_SOURCES
   builtin_scenes.cpp scene_library.cpp asset_dir.cpp camera_check.cpp procedural_mesh.cpp
   gltf_loader.cpp gltf_scene.cpp gltf_primitive.cpp gltf_accessor.cpp gltf_material.cpp gltf_texture.cpp
-  gltf_extras.cpp gltf_writer.cpp scene_builder.cpp classroom_scenes.cpp stress_scenes.cpp)
+  gltf_extras.cpp gltf_writer.cpp scene_builder.cpp default_light.cpp classroom_scenes.cpp stress_scenes.cpp)
 if(PATHLAB_FUZZ)
   # libFuzzer: instrument everything the loader runs, tinygltf included
   # (compiled from Debian's header instead of linking libtinygltf.so).
@@ -14,7 +14,11 @@ else()
   target_link_libraries(pathlab_scenes PUBLIC TinyGLTF::TinyGLTF)
 endif()
 target_link_libraries(pathlab_scenes PUBLIC pathlab_renderer PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
-target_compile_definitions(pathlab_scenes PRIVATE PATHLAB_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+# An installed pathlab finds assets/ relative to itself: BINDIR/../share/pathlab/assets.
+include(GNUInstallDirs)
+file(RELATIVE_PATH PATHLAB_INSTALLED_ASSETS "/p/${CMAKE_INSTALL_BINDIR}" "/p/${CMAKE_INSTALL_DATADIR}/pathlab/assets")
+target_compile_definitions(pathlab_scenes PRIVATE PATHLAB_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
+                                                  PATHLAB_INSTALLED_ASSETS="${PATHLAB_INSTALLED_ASSETS}")
 
 # Writes assets/scenes/*.gltf (the classroom scene set): pathlab_make_scenes DIR
 add_executable(pathlab_make_scenes make_classroom_scenes.cpp)

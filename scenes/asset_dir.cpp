@@ -1,4 +1,6 @@
-// Finding assets/ (the classroom scenes) from wherever pathlab runs.
+// Finding assets/ (the classroom scenes) from wherever pathlab runs: an
+// installed pathlab (PREFIX/bin/pathlab) reads PREFIX/share/pathlab/assets,
+// a build tree's (build/pathlab) the source tree's assets/.
 #include <cstdlib>
 #include <filesystem>
 #include "scene_library.h"
@@ -10,10 +12,12 @@ namespace fs = std::filesystem;
 std::string assetsDir() {
     std::error_code ec;
     if (const char* env = std::getenv("PATHLAB_ASSETS"); env && *env && fs::is_directory(env, ec)) return env;
-    // build/pathlab -> build/../assets
+    // PREFIX/bin/pathlab -> PREFIX/share/pathlab/assets; build/pathlab -> build/../assets
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) {
-        for (const fs::path& p : {exe.parent_path().parent_path() / "assets", exe.parent_path() / "assets"})
+        const fs::path bin = exe.parent_path();
+        for (const fs::path& p :
+             {(bin / PATHLAB_INSTALLED_ASSETS).lexically_normal(), bin.parent_path() / "assets", bin / "assets"})
             if (fs::is_directory(p / "scenes", ec)) return p.string();
     }
 #ifdef PATHLAB_ASSETS_DIR

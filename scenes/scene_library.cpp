@@ -131,6 +131,7 @@ Scene loadScene(const std::string& spec, const LoadOptions& o) {
     std::vector<std::string> own;
     std::vector<std::string>& warnings = o.warnings ? *o.warnings : own;
     Scene sc;
+    bool gltf = true;
     const std::string base = spec.substr(0, spec.find(':'));
     if (endsWith(spec, ".gltf") || endsWith(spec, ".glb")) {
         std::error_code ec;
@@ -141,12 +142,14 @@ Scene loadScene(const std::string& spec, const LoadOptions& o) {
     } else if (isCodeScene(base)) {
         if (!o.camera.empty()) throw std::runtime_error(base + ": --camera applies to glTF scenes only");
         sc = loadCodeScene(spec);
+        gltf = false;
     } else if (std::string path = classroomScenePath(spec); !path.empty()) {
         sc = loadGltf(path, o.camera, warnings);
     } else {
         throw std::runtime_error("unknown scene '" + spec +
                                  "' (see 'pathlab scenes'; files must end in .gltf or .glb)");
     }
+    if (gltf && o.defaultLight && !emitsLight(sc)) warnings.push_back(spec + ": " + addDefaultLight(sc));
     if (o.width > 0 && o.height > 0) sc.camera = sc.camera.withSize(o.width, o.height);
     try {
         sc.commit();

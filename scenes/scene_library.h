@@ -24,6 +24,9 @@ struct LoadOptions {
     // Problems the render survives, one line each ("FILE: problem"). Null:
     // printed to stderr as "pathlab: warning: ...".
     std::vector<std::string>* warnings = nullptr;
+    // A glTF scene that emits no light renders under the default light (a
+    // warning says so); false: such a scene is refused ("the scene has no light").
+    bool defaultLight = true;
 };
 
 // A built-in name (optionally with parameters, "furnace:albedo=0.8,emission=2"),
@@ -36,11 +39,20 @@ Scene loadScene(const std::string& spec, const LoadOptions& options);
 Scene loadScene(const std::string& nameOrFile, int width = 0, int height = 0);
 
 // Where the classroom scenes live (asset_dir.cpp): $PATHLAB_ASSETS, else
-// ../assets next to the executable (build/pathlab -> assets/), else the
-// source tree's assets/ that CMake compiled in. Empty when none exists.
+// ../share/pathlab/assets next to the executable (an installed pathlab), else
+// ../assets (build/pathlab -> assets/), else the source tree's assets/ that
+// CMake compiled in. Empty when none exists.
 std::string assetsDir();
 // assetsDir()/scenes/NAME.gltf (or .glb) when it exists, else "".
 std::string classroomScenePath(const std::string& name);
+
+// The default light (default_light.cpp): a constant white environment of
+// radiance kDefaultLightRadiance, for glTF scenes that bring no light.
+inline constexpr float kDefaultLightRadiance = 1.f;
+// Before commit(): does anything in the scene emit (a light, emissive geometry)?
+bool emitsLight(const Scene& scene);
+// Adds the default light; returns the warning that names it.
+std::string addDefaultLight(Scene& scene);
 
 // A warning when the camera sits inside geometry (camera_check.cpp): every
 // probe ray from it hits a surface and most hit one from behind. "" when fine.

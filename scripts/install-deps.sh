@@ -9,6 +9,7 @@ PKGS=(
   libglfw3-dev libimgui-dev libepoxy-dev libgl-dev libegl-dev libegl1-mesa-dev
   libosmesa6-dev libgl1-mesa-dri libgbm-dev xvfb xauth xdotool
   clang-14 libclang-rt-14-dev clang-format python3
+  file  # cpack -G DEB finds the ELF files to run dpkg-shlibdeps on with it
 )
 missing=()
 for p in "${PKGS[@]}"; do

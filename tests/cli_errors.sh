@@ -33,7 +33,8 @@ expect 2 "missing.gltf: no such file" -- render --scene "$tmp/missing.gltf" --sp
 expect 2 "broken-json.gltf: invalid JSON" -- render --scene "$corpus/broken-json.gltf" --spp 1
 expect 2 "index-out-of-range.gltf: mesh 0 primitive 0: index 7" -- render --scene "$corpus/index-out-of-range.gltf" --spp 1
 expect 2 "missing-buffer.gltf: File not found" -- render --scene "$corpus/missing-buffer.gltf" --spp 1
-expect 2 "no-light.gltf: the scene has no light" -- render --scene "$corpus/no-light.gltf" --spp 1
+expect 2 "no-light.gltf: the scene has no light" -- render --scene "$corpus/no-light.gltf" --spp 1 --no-default-light
+expect 2 "no-light.gltf: the scene has no light" -- inspect --scene "$corpus/no-light.gltf" --pixel 0,0 --no-default-light
 expect 2 "no camera named 'nope'" -- render --scene cornell --camera nope --spp 1
 expect 2 "applies to glTF scenes only" -- render --scene furnace --camera x --spp 1
 # Error against time and the stress suite.

@@ -129,7 +129,7 @@ write("zero-area.gltf", base(positions=(0, 0, 0, 1, 0, 0, 0, 1, 0, 2, 0, 0), ind
       "warning", "2 zero-area triangles dropped")
 
 # --- scene content ---
-write("no-light.gltf", base(emissive=False), "error", "the scene has no light")
+write("no-light.gltf", base(emissive=False), "warning", "the scene has no light: rendering under the default light")
 write("no-camera.gltf", base(camera=False), "warning", "no camera in the scene")
 g = base()
 g["cameras"][0]["perspective"]["yfov"] = 0
