@@ -21,4 +21,9 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Loaded at run time (dlopen), so dpkg-shlibdeps cannot see them: libepoxy opens
+# libGL / libEGL for the window and the headless panels; the OSMesa fallback
+# (viz/headless_osmesa.cpp) and Mesa's software drivers serve machines without a GPU.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1, libegl1")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libosmesa6, libgl1-mesa-dri")
 include(CPack)

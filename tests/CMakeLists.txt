@@ -45,3 +45,15 @@ endif()
 # is longer than 100 lines.
 add_test(NAME format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_format.sh)
 add_test(NAME function_length COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check_function_length.py ${CMAKE_SOURCE_DIR}/renderer 100)
+# Installing into a temporary prefix and rendering from there; the .deb and its Depends.
+add_test(NAME install_prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_prefix.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(install_prefix PROPERTIES TIMEOUT 300)
+add_test(NAME package_deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_deb.sh ${CMAKE_BINARY_DIR} $<TARGET_FILE:pathlab>)
+set_tests_properties(package_deb PROPERTIES TIMEOUT 600)
+# The user models (tests/user_models) are what make_user_models.py writes.
+add_test(NAME user_models_up_to_date COMMAND bash -c
+  "d=$(mktemp -d) && python3 \"$0/make_user_models.py\" \"$d\" >/dev/null && for f in \"$0\"/*.gltf; do cmp \"$f\" \"$d/$(basename \"$f\")\" || exit 1; done; [ $(ls \"$d\" | wc -l) -eq $(ls \"$0\"/*.gltf | wc -l) ]; rc=$?; rm -rf \"$d\"; exit $rc"
+  ${CMAKE_CURRENT_SOURCE_DIR}/user_models)
+# Progress lines on a terminal only (tests/progress_tty.sh, through script(1)).
+add_test(NAME progress_tty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_tty.sh $<TARGET_FILE:pathlab>)
+set_tests_properties(progress_tty PROPERTIES TIMEOUT 600)
