@@ -400,7 +400,7 @@ Subcommand addConvergeCommand(CLI::App& cli) {
     converge->add_option("--exposure", c.exposure,
                          "exposure of the equal-time sheet in stops (default: the reference's 95th percentile at 0.8)");
     converge->add_flag("--rr", o.settings.russianRoulette, "Russian roulette in every configuration");
-    converge->add_flag("--no-default-light", o.noDefaultLight, "refuse a glTF scene that has no light");
+    addNoDefaultLightFlag(*converge, o);
     converge->add_flag("--per-technique", c.perTechnique,
                        "also the error of every unweighted (s,t) image (techniques.csv)");
     converge->add_flag("--quiet", o.quiet, "print only the table");

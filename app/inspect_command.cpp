@@ -50,6 +50,7 @@ Subcommand addInspectCommand(CLI::App& cli) {
     auto o = std::make_shared<Options>();
     CLI::App* inspect = cli.add_subcommand("inspect", "replay one sample and print its path record");
     addRenderFlags(*inspect, o->flags);
+    addNoDefaultLightFlag(*inspect, o->flags.options);
     inspect->add_option("--pixel", o->pixel, "X,Y")->required();
     inspect->add_option("--sample", o->sample, "sample index (= iteration)")->capture_default_str();
     inspect->add_flag("--json", o->json, "print the record as JSON");

@@ -182,6 +182,7 @@ Subcommand addReferenceCommand(CLI::App& cli) {
     CLI::App* reference =
         cli.add_subcommand("reference", "render a reference image (or write the closed form) for error measurements");
     addRenderFlags(*reference, o->flags);
+    addNoDefaultLightFlag(*reference, r);
     auto* time = reference->add_option("--time", r.seconds, "render for SECONDS")->check(CLI::PositiveNumber);
     reference->add_option("--spp", r.spp, "render N samples per pixel instead of --time (reproducible)")
         ->check(CLI::Range(1, 1 << 30))

@@ -107,6 +107,7 @@ Subcommand addRenderCommand(CLI::App& cli) {
     RenderOptions& o = flags->options;
     CLI::App* render = cli.add_subcommand("render", "render an image");
     addRenderFlags(*render, *flags);
+    addNoDefaultLightFlag(*render, o);
     auto* sppOpt =
         render->add_option("--spp", o.spp, "samples per pixel")->check(CLI::Range(1, 1 << 30))->capture_default_str();
     render->add_option("--time", o.seconds, "render for SECONDS instead of --spp")

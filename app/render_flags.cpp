@@ -20,9 +20,12 @@ void addRenderFlags(CLI::App& c, RenderFlags& f) {
     c.add_option("--techniques", o.settings.techniques, "techniques: all, none, sN, tN, kN, sNtM, -item")
         ->capture_default_str();
     c.add_flag("--rr", o.settings.russianRoulette, "Russian roulette (its probability is in every pdf)");
+    c.add_flag("--explicit-mis", o.settings.explicitMis, "explicit MIS weights instead of the recursive ones");
+}
+
+void addNoDefaultLightFlag(CLI::App& c, RenderOptions& o) {
     c.add_flag("--no-default-light", o.noDefaultLight,
                "refuse a glTF scene that has no light (default: a white environment of radiance 1)");
-    c.add_flag("--explicit-mis", o.settings.explicitMis, "explicit MIS weights instead of the recursive ones");
 }
 
 RenderOptions resolveRenderFlags(const RenderFlags& f) {

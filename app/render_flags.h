@@ -13,8 +13,12 @@ struct RenderFlags {
     std::string algo = "bpt", mis = "power", size;  // text until resolveRenderFlags
 };
 
-// --scene --camera --algo --mis --max-length --size --seed --techniques --rr --explicit-mis --no-default-light
+// --scene --camera --algo --mis --max-length --size --seed --techniques --rr --explicit-mis
 void addRenderFlags(CLI::App& command, RenderFlags& flags);
+
+// --no-default-light: for the commands that load a scene once (render, inspect,
+// reference, converge); the GUI always lights a scene without light by default.
+void addNoDefaultLightFlag(CLI::App& command, RenderOptions& options);
 
 // The options with algorithm, heuristic and size read from their text, the
 // technique list checked. Throws std::invalid_argument.
