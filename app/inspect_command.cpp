@@ -18,7 +18,7 @@
 namespace pl::app {
 
 int inspectCommand(const RenderOptions& o, int px, int py, uint64_t sample, bool json) {
-    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr});
+    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr, !o.noDefaultLight});
     BidirectionalIntegrator integ(scene, o.settings);
     if (px < 0 || py < 0 || px >= scene.camera.width() || py >= scene.camera.height())
         throw std::runtime_error("pixel " + std::to_string(px) + "," + std::to_string(py) + " is outside the " +
@@ -86,6 +86,7 @@ Subcommand addInspectCommand(CLI::App& cli) {
     auto o = std::make_shared<Options>();
     CLI::App* inspect = cli.add_subcommand("inspect", "replay one sample and print its path record");
     addRenderFlags(*inspect, o->flags);
+    addNoDefaultLightFlag(*inspect, o->flags.options);
     inspect->add_option("--pixel", o->pixel, "X,Y")->required();
     inspect->add_option("--sample", o->sample, "sample index (= iteration)")->capture_default_str();
     inspect->add_option("--find", o->find, "S,T: the first sample from --sample on where (s,t) contributes here");

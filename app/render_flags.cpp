@@ -26,6 +26,11 @@ void addRenderFlags(CLI::App& c, RenderFlags& f) {
         ->capture_default_str();
 }
 
+void addNoDefaultLightFlag(CLI::App& c, RenderOptions& o) {
+    c.add_flag("--no-default-light", o.noDefaultLight,
+               "refuse a glTF scene that has no light (default: a white environment of radiance 1)");
+}
+
 RenderOptions resolveRenderFlags(const RenderFlags& f) {
     const std::map<std::string, Algorithm> algorithms{
         {"pt", Algorithm::PT}, {"lt", Algorithm::LT}, {"bpt", Algorithm::BPT}};
