@@ -22,6 +22,8 @@
 
 namespace pl::app {
 
+struct GuiAction;
+
 enum class Panel { Render, Scene, Grid, Inspector, Error };
 const char* panelName(Panel p);  // "render", "scene", "grid", "inspector", "error"
 bool parsePanel(const std::string& name, Panel& out);
@@ -66,6 +68,9 @@ public:
     // Set by shortcuts/buttons; the window loop writes the PNG after drawing.
     std::optional<std::string> takeWindowExport();
     void status(const std::string& message, bool error = false);
+    // A scripted action (gui_actions.h) through the functions the widgets and
+    // shortcuts call (gui_action_apply.cpp); "" or the error the status line shows.
+    std::string perform(const GuiAction& a);
 
 private:
     // Windows (gui_windows.cpp)

@@ -2,6 +2,7 @@
 // display or where no window opens - the headless fallback.
 #include <cstdlib>
 #include <memory>
+#include <stdexcept>
 #include "gui_command_line.h"
 #include "gui_commands.h"
 #include "gui_frame_loop.h"
@@ -15,6 +16,8 @@ namespace pl::app {
 int guiCommand(const GuiOptions& o) {
     const char* x11 = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!x11 || !*x11) && (!wayland || !*wayland) && !o.actions.actions.empty())
+        throw std::runtime_error("--actions: needs a window (DISPLAY and WAYLAND_DISPLAY are unset)");
     if ((!x11 || !*x11) && (!wayland || !*wayland))
         return headlessFallback(o, "no display (DISPLAY and WAYLAND_DISPLAY are unset)");
     std::unique_ptr<GuiWindow> window;
@@ -31,7 +34,7 @@ namespace {
 
 struct GuiCommandLine {
     RenderFlags flags;
-    std::string stateFile, reference, windowSize;
+    std::string stateFile, reference, windowSize, actionsFile;
     GuiOptions gui;
 };
 
@@ -40,6 +43,10 @@ int runGui(const GuiCommandLine& cl, const CLI::App& command) {
     GuiOptions g = cl.gui;
     g.state = guiStateFromCommandLine(command, o, cl.stateFile, cl.reference);
     g.threads = o.threads;
+    if (!cl.actionsFile.empty()) {
+        g.actions.file = cl.actionsFile;
+        g.actions.actions = loadActions(cl.actionsFile);
+    }
     if (!cl.windowSize.empty()) {
         const Extent e = parseSize(cl.windowSize, "--window-size");
         g.windowWidth = e.width;
@@ -68,6 +75,11 @@ Subcommand addGuiCommand(CLI::App& cli) {
     gui->add_option("--window-size", cl->windowSize, "WxH of the window (default 1600x1000)");
     gui->add_option("--ui-scale", g.uiScale, "font and widget scale (default: the monitor's)")
         ->check(CLI::Range(0.5, 4.0));
+    gui->add_option("--actions", cl->actionsFile, "JSON list of actions to run in the window (see README)");
+    gui->add_option("--actions-report", g.actions.report, "with --actions: each action's latency and memory as JSON");
+    gui->add_option("--actions-watchdog", g.actions.watchdogSeconds,
+                    "with --actions: exit 3 when no frame is shown for this many seconds (default 10)")
+        ->check(CLI::Range(0.05, 3600.0));
     return {gui, [cl, gui] { return runGui(*cl, *gui); }};
 }
 

@@ -3,6 +3,7 @@
 // is no display). Each returns the process exit code.
 #pragma once
 #include <string>
+#include "gui_actions.h"
 #include "gui_app.h"
 #include "gui_state.h"
 
@@ -16,7 +17,8 @@ struct GuiOptions {
     std::string saveState;      // on quit: the state as JSON
     bool checkDrawing = false;  // tests: compare every incremental frame with a full redraw
     int windowWidth = 1600, windowHeight = 1000;
-    float uiScale = 0.f;  // 0: from the monitor's content scale
+    float uiScale = 0.f;   // 0: from the monitor's content scale
+    ActionScript actions;  // --actions: a scripted session (gui_action_runner.h)
 };
 
 struct ScreenshotOptions {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <optional>
 #include <thread>
+#include "gui_action_runner.h"
 #include "gui_frame_stats.h"
 #include "gui_presenter.h"
 #include "gui_window_export.h"
@@ -19,7 +20,9 @@ double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::durati
 
 class FrameLoop {
 public:
-    FrameLoop(GuiWindow& window, GuiApp& app, const GuiOptions& o) : window_(window), app_(app), o_(o) {}
+    FrameLoop(GuiWindow& window, GuiApp& app, const GuiOptions& o) : window_(window), app_(app), o_(o) {
+        if (!o.actions.actions.empty()) actions_.emplace(o.actions, app, window);
+    }
     int run();
 
 private:
@@ -42,15 +45,18 @@ private:
     Clock::time_point last_ = Clock::now(), lastInput_ = Clock::now();
     int frames_ = 0;
     int code_ = 0;
+    std::optional<ActionRunner> actions_;  // --actions
 };
 
 int FrameLoop::run() {
     while (!window_.shouldClose() && !app_.wantsQuit()) {
         waitForEvents();
+        if (actions_) actions_->beforeFrame();
         newFrame();
         const Frame f = drawFrame();
+        if (actions_) actions_->afterFrame();
         pace(f.exported);
-        if (f.last) break;
+        if (f.last || (actions_ && actions_->quit())) break;
     }
     finish();
     return code_;
@@ -60,8 +66,8 @@ int FrameLoop::run() {
 // otherwise sleep until an event (at most 100 ms).
 void FrameLoop::waitForEvents() {
     const SessionState state = app_.session().snapshot()->stats.state;
-    const bool busy =
-        Clock::now() - lastInput_ < std::chrono::seconds(1) || state == SessionState::Rendering || o_.frames > 0;
+    const bool busy = Clock::now() - lastInput_ < std::chrono::seconds(1) || state == SessionState::Rendering ||
+                      o_.frames > 0 || (actions_ && actions_->busy());
     if (busy)
         window_.pollEvents();
     else
@@ -131,7 +137,8 @@ void FrameLoop::pace(bool exported) {
 
 void FrameLoop::finish() {
     if (!o_.saveState.empty() && !saveStateOnQuit(app_, o_.saveState)) code_ = 2;
-    if (o_.frames <= 0) return;
+    if (actions_ && !actions_->finish()) code_ = 2;
+    if (o_.frames <= 0 && !actions_) return;
     stats_.print(frames_, app_.session().snapshot()->stats, o_.checkDrawing, presenter_.direct());
     if (!o_.screenshot.empty() && code_ == 0) std::printf("screenshot: %s\n", o_.screenshot.c_str());
 }

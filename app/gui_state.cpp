@@ -1,5 +1,6 @@
 #include "gui_state.h"
 #include "viz/technique_grid.h"
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -169,6 +170,7 @@ void readDisplay(const Reader& top, GuiState& s) {
         if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
             d.fail("centre", "expected [x, y]");
         s.viewport.centre = {c[0].get<float>(), c[1].get<float>()};
+        if (!std::isfinite(s.viewport.centre.x + s.viewport.centre.y)) d.fail("centre", "not finite");
     }
 }
 
@@ -229,6 +231,8 @@ void readLayout(const Reader& top, const json& j, GuiState& s) {
                 if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
                     throw std::runtime_error("'layout." + it.key() + "." + key + "': expected [x, y]");
                 out = {p[0].get<float>(), p[1].get<float>()};
+                if (!std::isfinite(out.x + out.y))
+                    throw std::runtime_error("'layout." + it.key() + "." + key + "': not finite");
             };
             if (!w.is_object()) throw std::runtime_error("'layout." + it.key() + "': expected an object");
             WindowLayout wl;

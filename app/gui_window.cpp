@@ -71,6 +71,8 @@ void GuiWindow::newFrame() {
 
 void GuiWindow::swapBuffers() { glfwSwapBuffers(window_.handle); }
 
+void GuiWindow::resize(int width, int height) { glfwSetWindowSize(window_.handle, width, height); }
+
 Extent GuiWindow::framebufferSize() const {
     Extent e;
     glfwGetFramebufferSize(window_.handle, &e.width, &e.height);

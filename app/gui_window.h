@@ -32,6 +32,7 @@ public:
     void waitEvents(double seconds);  // until an event, at most this long
     void newFrame();                  // the backends' and Dear ImGui's NewFrame
     void swapBuffers();
+    void resize(int width, int height);  // the window's size in screen coordinates
     Extent framebufferSize() const;
     // The window must be drawn again in full after an expose or a resize
     // (set by GLFW's refresh callback, cleared once a frame has been drawn).

@@ -10,15 +10,10 @@
 set -euo pipefail
 PL="${1:-build/pathlab}"
 command -v xdotool >/dev/null || { echo "bench/gui_frames.sh: needs xdotool (scripts/install-deps.sh)"; exit 2; }
-command -v Xvfb >/dev/null || { echo "bench/gui_frames.sh: needs Xvfb (scripts/install-deps.sh)"; exit 2; }
-n=90
-while [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ]; do n=$((n + 1)); done  # a free display
-disp=":$n"
-Xvfb "$disp" -screen 0 1920x1080x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null' EXIT
-sleep 1
-export DISPLAY="$disp"
+source "$(dirname "$0")/../tests/xvfb.sh"
+out=$(mktemp -d)
+trap 'stop_xvfb; rm -rf "$out"' EXIT
+start_xvfb 1920x1080x24  # returns once the server accepts connections
 
 if [ -z "${INTERACTION_ONLY:-}" ]; then
     echo "== idle (rendering, no input), 450 frames"
@@ -26,10 +21,9 @@ if [ -z "${INTERACTION_ONLY:-}" ]; then
 fi
 
 echo "== interacting: orbit drag in the scene view, hovering the grid and the render view, wheel zoom"
-"$PL" gui --frames 700 ${CHECK:+--check-drawing} > /tmp/pathlab-gui-frames.$$ &
+"$PL" gui --frames 700 ${CHECK:+--check-drawing} > "$out/frames.txt" &
 gui=$!
-sleep 3  # the window is up and rendering
-win=$(xdotool search --sync --name PathLab | head -1)
+win=$(xdotool search --sync --name PathLab | head -1)  # waits until the window is mapped
 xdotool windowmove "$win" 0 0
 # The default layout of a 1600x1000 window: scene view at x 0.56..1, y 0..0.6; grid at y 0.6..1.
 xdotool mousemove 1200 300 mousedown 1
@@ -39,5 +33,4 @@ for i in $(seq 1 40); do xdotool mousemove $((500 + i * 8)) 800; sleep 0.02; don
 for i in $(seq 1 40); do xdotool mousemove $((450 + i * 5)) $((200 + i * 3)); sleep 0.02; done
 xdotool mousemove 600 300 click 4 click 4 click 5
 wait $gui
-grep '^gui:' /tmp/pathlab-gui-frames.$$
-rm -f /tmp/pathlab-gui-frames.$$
+grep '^gui:' "$out/frames.txt"

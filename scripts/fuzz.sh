@@ -1,22 +1,29 @@
 #!/usr/bin/env bash
-# Fuzzes the glTF loader (libFuzzer + ASan + UBSan, clang-14) for a bounded
-# time: scripts/fuzz.sh [SECONDS] (default 60). Seeds: the malformed corpus
-# (tests/gltf_corpus) and the classroom scenes. Builds into build-fuzz/
-# (override with PATHLAB_FUZZ_BUILD). A crash leaves crash-* in that
-# directory and exits non-zero; reproduce with: build-fuzz/scenes/fuzz_gltf_loader FILE
+# Fuzzes the glTF loader and the GUI's state-file parser (libFuzzer + ASan +
+# UBSan, clang-14) for a bounded time each: scripts/fuzz.sh [SECONDS]
+# [STATE_SECONDS] (default 60 and 30). Seeds: the malformed glTF corpus
+# (tests/gltf_corpus) and the classroom scenes; the state files in
+# tests/state_corpus. Builds into build-fuzz/ (override with
+# PATHLAB_FUZZ_BUILD). A crash leaves crash-* in that directory and exits
+# non-zero; reproduce with: build-fuzz/scenes/fuzz_gltf_loader FILE (or
+# build-fuzz/app/fuzz_gui_state FILE).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
+state_seconds="${2:-30}"
 build="${PATHLAB_FUZZ_BUILD:-build-fuzz}"
 bash scripts/install-deps.sh
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DPATHLAB_FUZZ=ON -DPATHLAB_GUI=OFF -DPATHLAB_TESTS=OFF -DPATHLAB_BENCH=OFF >/dev/null
-cmake --build "$build" --target fuzz_gltf_loader
+  -DPATHLAB_FUZZ=ON -DPATHLAB_GUI=ON -DPATHLAB_TESTS=OFF -DPATHLAB_BENCH=OFF >/dev/null
+cmake --build "$build" --target fuzz_gltf_loader fuzz_gui_state
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/corpus"
+mkdir -p "$work/corpus" "$work/state-corpus"
 cp tests/gltf_corpus/*.gltf tests/gltf_corpus/*.glb assets/scenes/*.gltf "$work/corpus/"
+cp tests/state_corpus/*.json "$work/state-corpus/"
 cd "$build"
 ./scenes/fuzz_gltf_loader -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=262144 \
   -print_final_stats=1 "$work/corpus"
+./app/fuzz_gui_state -max_total_time="$state_seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+  -print_final_stats=1 "$work/state-corpus"

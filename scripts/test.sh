@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: build, run every test through ctest, then run the
-# renderer and loader tests again in an ASan + UBSan build.
+# renderer and loader tests again in an ASan + UBSan build, the render session
+# and the window in a ThreadSanitizer build, and the fuzzers for a bounded time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -15,5 +16,21 @@ cmake --build build-asan -j"$(nproc)" --target "${targets[@]}"
 labels=$(IFS='|'; echo "${targets[*]}")
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j"$(nproc)" -L "^(${labels})\$")
 
-# The glTF loader under libFuzzer for a bounded time (clang, ASan + UBSan).
-bash scripts/fuzz.sh 60 2>&1 | tail -n 15
+echo "test.sh: build, ctest and the sanitizer phase took $SECONDS s so far"
+
+# ThreadSanitizer build: the render session's tests and the window on it
+# (scripted actions under Xvfb). TBB's scheduler is not instrumented: the
+# suppressions in tests/tsan.supp say which of its reports are false and why.
+phase=$SECONDS
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPATHLAB_TSAN=ON -DPATHLAB_BENCH=OFF >/dev/null
+cmake --build build-tsan -j"$(nproc)" --target test_viz_render_session pathlab gui_png_check
+(cd build-tsan && TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/../tests/tsan.supp" \
+    ctest --output-on-failure -j"$(nproc)" -L '^test_viz_render_session$' &&
+    TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/../tests/tsan.supp" ctest --output-on-failure -R '^gui_actions$')
+echo "test.sh: the ThreadSanitizer phase took $((SECONDS - phase)) s"
+
+# The glTF loader and the GUI's state-file parser under libFuzzer for a
+# bounded time (clang, ASan + UBSan).
+phase=$SECONDS
+bash scripts/fuzz.sh 60 30 2>&1 | tail -n 30
+echo "test.sh: the fuzz phase took $((SECONDS - phase)) s; all of test.sh $SECONDS s"

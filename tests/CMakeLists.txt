@@ -40,6 +40,12 @@ if(TARGET pathlab_viz)
   # The window under simulated input (xdotool): incremental drawing = full redraw.
   add_test(NAME gui_interaction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_interaction.sh $<TARGET_FILE:pathlab>)
   set_tests_properties(gui_interaction PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  # Scripted actions (pathlab gui --actions): bad files, a demo script, its report.
+  add_test(NAME gui_actions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_actions.sh $<TARGET_FILE:pathlab> $<TARGET_FILE:gui_png_check>)
+  set_tests_properties(gui_actions PROPERTIES TIMEOUT 600)
+  # 1000 random actions: no crash, no deadlock, bounded memory (tests/gui_soak.sh).
+  add_test(NAME gui_soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_soak.sh $<TARGET_FILE:pathlab>)
+  set_tests_properties(gui_soak PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
 # The tree is formatted as .clang-format says, and no function in renderer/
 # is longer than 100 lines.

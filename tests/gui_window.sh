@@ -10,17 +10,14 @@ set -u
 PL="$1"
 CHECK="$2"
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/xvfb.sh"
+trap 'stop_xvfb; rm -rf "$tmp"' EXIT
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
-if ! command -v xvfb-run >/dev/null; then
-    echo "FAIL: xvfb-run is not installed (Debian package xvfb, see scripts/install-deps.sh)"
-    exit 1
-fi
-XVFB=(xvfb-run -a -s "-screen 0 1400x900x24")
+start_xvfb 1400x900x24  # one server for the whole script, ready before the first window
 
 # 1. The window: 40 frames, a screenshot, exit code 0.
-out=$(cd "$tmp" && timeout 300 "${XVFB[@]}" "$PL" gui --size 96x96 --max-length 4 --window-size 1280x720 --frames 40 \
+out=$(cd "$tmp" && timeout 300 "$PL" gui --size 96x96 --max-length 4 --window-size 1280x720 --frames 40 \
       --screenshot "$tmp/window.png" 2>&1)
 rc=$?
 echo "$out"
@@ -30,13 +27,20 @@ printf '%s' "$out" | grep -q "^gui: 40 frames" || bad "no frame statistics line"
 printf '%s' "$out" | grep -q "over 33 ms" || bad "no frame interval statistics"
 
 # 1b. Incremental drawing: every frame that was drawn only where it changed
-# must equal a full redraw of it, pixel for pixel (app/gui_presenter.h).
-out=$(cd "$tmp" && timeout 300 "${XVFB[@]}" "$PL" gui --size 128x128 --max-length 5 --window-size 1280x720 --frames 120 \
-      --check-drawing 2>&1)
+# must equal a full redraw of it, pixel for pixel (app/gui_presenter.h). The
+# frames to check come from scripted changes while the image renders, one
+# frame each (pathlab gui --actions), not from how fast this machine renders.
+cat > "$tmp/redraws.json" <<'JSON'
+[{"exposure": 1.5}, {"display": "false-colour"}, {"pixel": [40, 30]}, {"grid": "weight"}, {"exposure": -2},
+ {"display": "srgb"}, {"pixel": [100, 90]}, {"grid": "unweighted"}, {"algorithm": "pt"}, {"sample": 3},
+ {"step": 1}, {"resize": [1100, 700]}, {"wait": 2}, "quit"]
+JSON
+out=$(cd "$tmp" && timeout 300 "$PL" gui --size 128x128 --max-length 5 --window-size 1280x720 \
+      --actions "$tmp/redraws.json" --check-drawing 2>&1)
 rc=$?
 echo "$out" | grep "incremental"
 [ "$rc" = 0 ] || bad "gui --check-drawing exited $rc"
-printf '%s' "$out" | grep -Eq "checked on ([3-9]|[1-9][0-9]+) frames: 0 pixels differ" || bad "incremental drawing differs from a full redraw: $out"
+printf '%s' "$out" | grep -Eq "checked on (1[2-9]|[2-9][0-9]|[1-9][0-9][0-9]+) frames: 0 pixels differ" || bad "incremental drawing differs from a full redraw (or fewer than the 12 changed frames checked): $out"
 
 # 2. A state file in, the state out on quit.
 cat > "$tmp/lecture.json" <<'JSON'
@@ -45,7 +49,7 @@ cat > "$tmp/lecture.json" <<'JSON'
  "display": {"exposure": 1.5, "mode": "false-colour"},
  "inspector": {"pixel": [30, 20], "sample": 3}, "grid": {"image": "weight"}}
 JSON
-out=$(cd "$tmp" && timeout 300 "${XVFB[@]}" "$PL" gui --state "$tmp/lecture.json" --frames 10 --save-state "$tmp/saved.json" 2>&1)
+out=$(cd "$tmp" && timeout 300 "$PL" gui --state "$tmp/lecture.json" --frames 10 --save-state "$tmp/saved.json" 2>&1)
 rc=$?
 [ "$rc" = 0 ] || bad "gui --state: exit $rc: $out"
 for want in '"scene": "cornell-smallvcm-diffuse"' '"algorithm": "pt"' '"heuristic": "balance"' '"techniques": "all,-s0t3"' \
@@ -58,7 +62,7 @@ grep -A3 '"pixel"' "$tmp/saved.json" | tr -d ' \n' | grep -q '\[30,20\]' || bad 
 printf '{"render": {"algorithm": "pt", "maxLength": "ten"}}' > "$tmp/broken.json"
 printf '{"scene": ' > "$tmp/truncated.json"
 for f in broken.json truncated.json missing.json; do
-    err=$(cd "$tmp" && timeout 60 "${XVFB[@]}" "$PL" gui --state "$tmp/$f" 2>&1 >/dev/null)
+    err=$(cd "$tmp" && timeout 60 "$PL" gui --state "$tmp/$f" 2>&1 >/dev/null)
     rc=$?
     lines=$(printf '%s' "$err" | grep -c '')
     if [ "$rc" != 2 ] || [ "$lines" != 1 ] || ! printf '%s' "$err" | grep -q "$f"; then
@@ -75,7 +79,7 @@ rc=$?
 "$CHECK" "$tmp/inspector.png" 0 0 || bad "inspector screenshot"
 
 # 5. Error against time: the reference travels with the state; a bad one is one line naming it.
-out=$(cd "$tmp" && timeout 300 "${XVFB[@]}" "$PL" gui --scene furnace --size 48x48 --max-length 4 --reference analytic \
+out=$(cd "$tmp" && timeout 300 "$PL" gui --scene furnace --size 48x48 --max-length 4 --reference analytic \
       --frames 10 --save-state "$tmp/ref.json" 2>&1)
 rc=$?
 [ "$rc" = 0 ] || bad "gui --reference analytic: exit $rc: $out"
@@ -88,7 +92,7 @@ rc=$?
 for args in "--scene furnace --reference $tmp/missing.exr|missing.exr: no such file" \
             "--scene cornell-smallvcm-diffuse --reference analytic|has no closed form"; do
     a="${args%%|*}"; want="${args#*|}"
-    err=$(cd "$tmp" && timeout 60 "${XVFB[@]}" "$PL" gui $a 2>&1 >/dev/null)
+    err=$(cd "$tmp" && timeout 60 "$PL" gui $a 2>&1 >/dev/null)
     rc=$?
     if [ "$rc" != 2 ] || [ "$(printf '%s' "$err" | grep -c '')" != 1 ] || ! printf '%s' "$err" | grep -q "$want"; then
         bad "gui $a -> rc=$rc, stderr: $err"
