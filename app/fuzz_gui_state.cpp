@@ -13,14 +13,16 @@
 
 namespace {
 
-// One scratch file for the process (loadState reads a path, as the GUI does).
+// One scratch file for the process (loadState reads a path, as the GUI does),
+// in memory where there is /dev/shm: a file on disk per input is slow.
 const std::string& scratchFile() {
     static const std::string path = [] {
-        char name[] = "/tmp/pathlab-fuzz-state-XXXXXX";
-        const int fd = mkstemp(name);
+        std::string name =
+            access("/dev/shm", W_OK) == 0 ? "/dev/shm/pathlab-fuzz-state-XXXXXX" : "/tmp/pathlab-fuzz-state-XXXXXX";
+        const int fd = mkstemp(name.data());
         if (fd < 0) std::abort();
         close(fd);
-        return std::string(name);
+        return name;
     }();
     return path;
 }

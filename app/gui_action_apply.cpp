@@ -21,8 +21,11 @@ MisHeuristic heuristicFrom(const std::string& s) {
 
 std::string GuiApp::perform(const GuiAction& a) {
     using Kind = GuiAction::Kind;
+    // The status line as the action leaves it: a message it set, or the one before.
     const std::string before = status_;
     const bool beforeError = statusError_;
+    status("");
+    std::string note;
     RenderSettings s = st_.settings;
     switch (a.kind) {
     case Kind::Scene:  // the scene combo / the file field's "load"
@@ -65,7 +68,7 @@ std::string GuiApp::perform(const GuiAction& a) {
         break;
     case Kind::Pixel:  // a click in the render view (ignored outside the image)
         selectPixel({a.x, a.y});
-        if (!st_.pixel || *st_.pixel != glm::ivec2(a.x, a.y)) return "pixel outside the image (ignored)";
+        if (!st_.pixel || *st_.pixel != glm::ivec2(a.x, a.y)) note = "pixel outside the image (ignored)";
         break;
     case Kind::Sample:  // the inspector's sample field
         st_.sample = a.integer;
@@ -93,8 +96,9 @@ std::string GuiApp::perform(const GuiAction& a) {
     case Kind::WaitSpp:
     case Kind::Quit: break;  // the window's, not the contents'
     }
-    const bool newError = statusError_ && (status_ != before || !beforeError);
-    return newError ? status_ : "";
+    if (statusError_) return status_;
+    if (status_.empty()) status(before, beforeError);
+    return note;
 }
 
 }  // namespace pl::app

@@ -26,8 +26,9 @@ std::string pendingText(size_t index, size_t count, const GuiAction& a) {
 }
 }  // namespace
 
+// The first action once the window has shown its first frame (start-up: shaders, fonts).
 void ActionRunner::beforeFrame() {
-    if (current_ || quit_ || next_ >= script_.actions.size()) return;
+    if (!started_ || current_ || quit_ || next_ >= script_.actions.size()) return;
     const GuiAction& a = script_.actions[next_];
     current_ = next_++;
     start_ = Clock::now();
@@ -57,6 +58,7 @@ bool ActionRunner::answered(const GuiAction& a) {
 }
 
 void ActionRunner::afterFrame() {
+    started_ = true;
     if (!current_) return;
     const GuiAction& a = script_.actions[*current_];
     watchdog_.beat(pendingText(*current_, script_.actions.size(), a));

@@ -48,6 +48,7 @@ private:
     std::string note_;
     std::vector<Result> results_;
     bool quit_ = false;
+    bool started_ = false;  // the window has shown a frame
     Watchdog watchdog_;
 };
 

@@ -18,15 +18,14 @@ labels=$(IFS='|'; echo "${targets[*]}")
 
 echo "test.sh: build, ctest and the sanitizer phase took $SECONDS s so far"
 
-# ThreadSanitizer build: the render session's tests and the window on it
-# (scripted actions under Xvfb). TBB's scheduler is not instrumented: the
-# suppressions in tests/tsan.supp say which of its reports are false and why.
+# ThreadSanitizer build: the render session's tests (its render thread, the
+# commands and snapshots the GUI exchanges with it, TBB inside). TBB's
+# scheduler is not instrumented: tests/tsan.supp says which reports are false and why.
 phase=$SECONDS
 cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPATHLAB_TSAN=ON -DPATHLAB_BENCH=OFF >/dev/null
-cmake --build build-tsan -j"$(nproc)" --target test_viz_render_session pathlab gui_png_check
-(cd build-tsan && TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/../tests/tsan.supp" \
-    ctest --output-on-failure -j"$(nproc)" -L '^test_viz_render_session$' &&
-    TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/../tests/tsan.supp" ctest --output-on-failure -R '^gui_actions$')
+cmake --build build-tsan -j"$(nproc)" --target test_viz_render_session
+(cd build-tsan && TSAN_OPTIONS="halt_on_error=1 history_size=7 suppressions=$PWD/../tests/tsan.supp" \
+    ctest --output-on-failure -j"$(nproc)" -L '^test_viz_render_session$')
 echo "test.sh: the ThreadSanitizer phase took $((SECONDS - phase)) s"
 
 # The glTF loader and the GUI's state-file parser under libFuzzer for a

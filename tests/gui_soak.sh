@@ -5,7 +5,10 @@
 # window sizes, good and broken state files, broken scene files - then the
 # warm-up's last configuration again. It must:
 #   - answer every action: no crash, and no deadlock (the watchdog ends the
-#     window with exit 3 when no frame is shown for WATCHDOG seconds);
+#     window with exit 3 when no frame is shown for PATHLAB_SOAK_WATCHDOG
+#     seconds, default 5: a deadlock detector, not a speed test - on a shared
+#     2-core machine a 1280x800 screenshot or a resize can take a second; the
+#     actions slower than 1 s are counted in the summary line);
 #   - refuse exactly the broken inputs, each with the GUI's message naming it;
 #   - still obey at the end (the state saved after the last actions holds them);
 #   - keep its memory bounded: resident memory at the end within 15% + 40 MB of
@@ -14,7 +17,7 @@
 set -u
 PL="$1"
 SEED="${2:-20261216}"
-WATCHDOG="${PATHLAB_SOAK_WATCHDOG:-1}"
+WATCHDOG="${PATHLAB_SOAK_WATCHDOG:-5}"
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 tmp=$(mktemp -d)
@@ -64,7 +67,7 @@ def random_action(i):
     if k == "algorithm": return {"algorithm": rng.choice(["pt", "lt", "bpt"])}
     if k == "heuristic": return {"heuristic": rng.choice(["balance", "power", "uniform"])}
     if k == "techniques":
-        return {"techniques": rng.choice(["all", "none", "all,-s0t3", "s1,t1", "k2", "all,-t1", "bogus", "s1t"])}
+        return {"techniques": rng.choice(["all", "none", "all,-s0t3", "s1,t1", "k2", "all,-t1", "bogus", "all,-x9"])}
     if k == "maxLength": return {"maxLength": rng.choice([1, 2, 3, 4, 5, 6, 8, 12, 20])}
     if k == "seed": return {"seed": rng.randrange(0, 1 << 40)}
     if k == "exposure": return {"exposure": round(rng.uniform(-12, 12), 2)}
@@ -130,7 +133,7 @@ for a, r in zip(actions, report):
         if not bad and refused and not refused.startswith("warning:"):
             fail.append(f"action {r['index']} {r['action']}: refused: {refused}")
     elif kind == "techniques":
-        if (arg in ("bogus", "s1t")) != bool(refused):
+        if (arg in ("bogus", "all,-x9")) != bool(refused):
             fail.append(f"action {r['index']} {r['action']}: refused '{refused}'")
     elif kind in ("screenshot", "saveState"):
         if refused or not os.path.exists(arg):
@@ -155,8 +158,9 @@ warm_mb, end_mb = report[w]["residentMB"], report[e]["residentMB"]
 limit = warm_mb * 1.15 + 40
 peak = max(r["residentMB"] for r in report)
 slowest = max(report, key=lambda r: r["ms"])
+over = sum(1 for r in report if r["ms"] > 1000 and not r["action"].startswith("wait"))
 print(f"soak: {len(report)} actions, median {json.load(open(f'{tmp}/report.json'))['medianMs']:.1f} ms, "
-      f"slowest {slowest['ms']:.0f} ms ({slowest['action']}); resident after warm-up {warm_mb:.1f} MB, "
+      f"slowest {slowest['ms']:.0f} ms ({slowest['action']}), {over} over 1 s (waits aside); resident after warm-up {warm_mb:.1f} MB, "
       f"at the end {end_mb:.1f} MB (limit {limit:.1f}), peak {peak:.1f} MB")
 if end_mb > limit:
     fail.append(f"resident memory grew from {warm_mb:.1f} MB after the warm-up to {end_mb:.1f} MB (limit {limit:.1f})")
