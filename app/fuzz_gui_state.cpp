@@ -14,17 +14,21 @@
 namespace {
 
 // One scratch file for the process (loadState reads a path, as the GUI does),
-// in memory where there is /dev/shm: a file on disk per input is slow.
-const std::string& scratchFile() {
-    static const std::string path = [] {
-        std::string name =
-            access("/dev/shm", W_OK) == 0 ? "/dev/shm/pathlab-fuzz-state-XXXXXX" : "/tmp/pathlab-fuzz-state-XXXXXX";
-        const int fd = mkstemp(name.data());
+// in memory where there is /dev/shm; removed at exit.
+struct ScratchFile {
+    std::string path =
+        access("/dev/shm", W_OK) == 0 ? "/dev/shm/pathlab-fuzz-state-XXXXXX" : "/tmp/pathlab-fuzz-state-XXXXXX";
+    ScratchFile() {
+        const int fd = mkstemp(path.data());
         if (fd < 0) std::abort();
         close(fd);
-        return name;
-    }();
-    return path;
+    }
+    ~ScratchFile() { unlink(path.c_str()); }
+};
+
+const std::string& scratchFile() {
+    static const ScratchFile file;
+    return file.path;
 }
 
 }  // namespace
