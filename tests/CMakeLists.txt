@@ -49,6 +49,12 @@ if(TARGET pathlab_viz)
   # The Pixel window's "go to brightest" shows the sample `pathlab pixel` lists.
   add_test(NAME pixel_gui COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_gui.sh $<TARGET_FILE:pathlab>)
   set_tests_properties(pixel_gui PROPERTIES TIMEOUT 600)
+  # Scripted actions (pathlab gui --actions): bad files, a demo script, its report.
+  add_test(NAME gui_actions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_actions.sh $<TARGET_FILE:pathlab> $<TARGET_FILE:gui_png_check>)
+  set_tests_properties(gui_actions PROPERTIES TIMEOUT 600)
+  # 1000 random actions: no crash, no deadlock, bounded memory (tests/gui_soak.sh).
+  add_test(NAME gui_soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_soak.sh $<TARGET_FILE:pathlab>)
+  set_tests_properties(gui_soak PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
 # The tree is formatted as .clang-format says, and no function in renderer/
 # is longer than 100 lines.
