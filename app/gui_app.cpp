@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include "analysis/reference_file.h"
+#include "gui_layout.h"
 #include "scenes/scene_library.h"
 #include "viz/error_plot.h"
 #include "viz/inspector_table.h"
@@ -51,6 +52,17 @@ std::string maskToString(const TechniqueMask& mask, int K) {
     if (nOn == 0) return "none";
     return nOff <= nOn ? "all" + off : "none" + on;
 }
+
+namespace {
+// Whether two technique lists select the same techniques (false when one does not parse).
+bool sameTechniques(const std::string& a, const std::string& b, int K) {
+    try {
+        return maskToString(TechniqueMask::parse(a, K), K) == maskToString(TechniqueMask::parse(b, K), K);
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+}  // namespace
 
 GuiApp::GuiApp(const GuiState& state, int threads, bool background)
     : session_(std::make_unique<RenderSession>(threads, background)), canvas_(std::make_unique<viz::Canvas>()) {
@@ -101,9 +113,11 @@ bool GuiApp::loadScene(const std::string& name, int width, int height) {
         orbit_ = viz::defaultOrbit(*scene_);
         record_.reset();
         steps_.clear();
+        st_.sample = 0;  // a sample index means nothing in another scene
+        st_.step = -1;
         if (st_.pixel && (st_.pixel->x >= scene_->camera.width() || st_.pixel->y >= scene_->camera.height()))
             st_.pixel.reset();
-        if (!statusError_) status("scene " + name + ": " + scene_->description);
+        if (!statusError_) status("scene " + name + (showDescription_ ? ": " + scene_->description : ""));
         return true;
     } catch (const std::exception& e) {
         status(e.what(), true);
@@ -143,19 +157,48 @@ std::string GuiApp::applyState(const GuiState& s) {
     if (st_.pixel && (st_.pixel->x < 0 || st_.pixel->y < 0 || st_.pixel->x >= scene_->camera.width() ||
                       st_.pixel->y >= scene_->camera.height()))
         st_.pixel.reset();
+    session_->setErrorHistory(st_.errorCurves);
     techniquesField_ = st_.settings.techniques;
     sceneField_ = st_.scene;
     record_.reset();
     recordSample_ = ~0ull;
     toneMapDirty_ = true;
     applyLayout_ = true;
+    lastDisplay_ = {0.f, 0.f};  // followDisplay fits the layout to the display it opens on
     return "";
 }
 
 GuiState GuiApp::state() const {
     GuiState s = st_;
     s.orbit = orbit_;
+    // The curves on the error plot: the earlier ones and the running one.
+    s.errorCurves.clear();
+    if (snap_ && snap_->errorHistory) s.errorCurves = *snap_->errorHistory;
+    if (snap_ && snap_->errorCurve.points.size() >= 2) s.errorCurves.push_back(snap_->errorCurve);
+    if (s.errorCurves.size() > RenderSession::kErrorHistory)
+        s.errorCurves.erase(s.errorCurves.begin(), s.errorCurves.end() - std::ptrdiff_t(RenderSession::kErrorHistory));
     return s;
+}
+
+void GuiApp::followDisplay() {
+    const ImVec2 d = ImGui::GetIO().DisplaySize;
+    const glm::vec2 display{d.x, d.y};
+    if (display == lastDisplay_) return;
+    // A layout made for another display is scaled to this one, then kept on screen.
+    fitLayout(st_.layout, lastDisplay_.x > 0 ? lastDisplay_ : st_.layoutDisplay, display);
+    st_.layoutDisplay = display;
+    lastDisplay_ = display;
+    applyLayout_ = true;
+}
+
+// Headless panels (no Dear ImGui context) keep their fixed sizes.
+static float windowUiScale() {
+    return ImGui::GetCurrentContext() && ImGui::GetFontSize() > 0.f ? ImGui::GetFontSize() / 15.f : 0.f;
+}
+
+float GuiApp::panelTextScale() const {
+    const float ui = windowUiScale();
+    return ui > 0.f ? 1.6f * ui : 2.f;
 }
 
 std::string GuiApp::loadStateFile(const std::string& path) {
@@ -193,8 +236,14 @@ void GuiApp::applySettings(const RenderSettings& s) {
             ref = makeReference("analytic", *scene_, st_.scene, s.maxLength);
         session_->setSettings(s);
         if (ref) session_->setReference(ref, true);
+        if (st_.paused) {  // a new setting with 0 spp would stay black: render it
+            st_.paused = false;
+            session_->setPaused(false);
+            status("setting changed while paused: rendering resumed (the previous image stays until new samples)");
+        }
         st_.settings = s;
-        techniquesField_ = s.techniques;
+        if (!sameTechniques(techniquesField_, s.techniques, s.maxLength))
+            techniquesField_ = s.techniques;  // changed elsewhere (the grid): show the new list
         record_.reset();
         recordSample_ = ~0ull;
     } catch (const std::exception& e) {
@@ -214,7 +263,16 @@ std::shared_ptr<const ReferenceImages> GuiApp::makeReference(const std::string& 
 
 std::string GuiApp::loadReference(const std::string& spec) {
     try {
-        auto ref = makeReference(spec, *scene_, st_.scene, st_.settings.maxLength);
+        const std::string before = status_;
+        const bool beforeError = statusError_;
+        status("");
+        std::shared_ptr<const ReferenceImages> ref;
+        try {
+            ref = makeReference(spec, *scene_, st_.scene, st_.settings.maxLength);
+        } catch (...) {
+            status(before, beforeError);
+            throw;
+        }
         session_->setReference(ref);
         if (ref && (st_.reference.empty() || !st_.layout.count("Error vs time") || !st_.layout["Error vs time"].open))
             placeErrorWindow_ = true;
@@ -238,15 +296,14 @@ void GuiApp::setTechniques(const TechniqueMask& mask) {
     applySettings(s);
 }
 
-// Toggles a set of techniques at once: all on if any possible one is off, else all off.
+// Toggles a set of techniques at once (viz::headerToggle: all off if any is on, else all on).
 void GuiApp::toggleTechniques(const std::vector<Technique>& list) {
-    TechniqueMask mask = TechniqueMask::parse(st_.settings.techniques, st_.settings.maxLength);
-    TechniquePlan plan = uiPlan();
-    bool allOn = true;
-    for (const Technique& t : list)
-        if (plan.info(t.s, t.t).possible && !mask.enabled(t.s, t.t)) allOn = false;
-    for (const Technique& t : list) mask.set(t.s, t.t, !allOn);
-    setTechniques(mask);
+    setTechniques(
+        viz::headerToggle(TechniqueMask::parse(st_.settings.techniques, st_.settings.maxLength), uiPlan(), list));
+}
+
+std::string GuiApp::toggleDescription(const std::vector<Technique>& list) const {
+    return viz::headerToggleText(TechniqueMask::parse(st_.settings.techniques, st_.settings.maxLength), uiPlan(), list);
 }
 
 void GuiApp::selectPixel(glm::ivec2 p) {
@@ -285,7 +342,9 @@ void GuiApp::findSample(const Technique& want) {
 int GuiApp::thumbnailFactor() const {
     if (!scene_) return 1;
     int m = std::max(scene_->camera.width(), scene_->camera.height());
-    return std::max(1, (m + thumbnailSize_ - 1) / thumbnailSize_);
+    const float ui = windowUiScale();
+    const int size = std::max(8, int(std::lround(float(thumbnailSize_) * (ui > 0.f ? ui : 1.f))));
+    return std::max(1, (m + size - 1) / size);
 }
 
 void GuiApp::requestTechniqueImages() {
@@ -305,7 +364,11 @@ void GuiApp::update(bool spreadOverFrames) {
     snap_ = session_->snapshot();
     const SessionSnapshot& s = *snap_;
     bool imageShown = false;
-    if (toneMapDirty_ || s.stats.generation != shownGeneration_ || s.stats.spp != shownSpp_) {
+    // A restart without samples yet keeps the last image on screen (a black view looks like a crash).
+    showingPrevious_ = s.stats.spp == 0 && shownSpp_ != ~0ull && shownSpp_ > 0 &&
+                       s.image.width == renderView_.imageWidth() && s.image.height == renderView_.imageHeight() &&
+                       s.stats.state != SessionState::Failed;
+    if (!showingPrevious_ && (toneMapDirty_ || s.stats.generation != shownGeneration_ || s.stats.spp != shownSpp_)) {
         renderView_.update(s.image, st_.toneMap);
         ++imageVersion_;
         shownGeneration_ = s.stats.generation;
@@ -397,7 +460,8 @@ std::vector<std::string> renderInfo(const SessionSnapshot& s, const std::string&
 void GuiApp::layoutGrid() {
     const int f = thumbnailFactor();
     const int tw = (scene_->camera.width() + f - 1) / f, th = (scene_->camera.height() + f - 1) / f;
-    gridLayout_ = viz::gridLayout(st_.settings.maxLength, tw, th, st_.gridKind == Film::TechniqueImage::Weight);
+    gridLayout_ =
+        viz::gridLayout(st_.settings.maxLength, tw, th, st_.gridKind == Film::TechniqueImage::Weight, panelTextScale());
 }
 
 void GuiApp::drawGridInto(viz::Canvas& c) {
@@ -439,7 +503,7 @@ viz::Rgba8Image GuiApp::drawPanel(Panel p, int width, int height) {
         return drawOffscreen(gridLayout_.width, gridLayout_.height, [&](viz::Canvas& c) { drawGridInto(c); });
     case Panel::Error: {
         const int w = width > 0 ? width : 960, h = height > 0 ? height : 600;
-        return drawOffscreen(w, h, [&](viz::Canvas& c) { drawErrorPlotInto(c, {0, 0, float(w), float(h)}, 1); });
+        return drawOffscreen(w, h, [&](viz::Canvas& c) { drawErrorPlotInto(c, {0, 0, float(w), float(h)}, 1.5f); });
     }
     case Panel::Inspector: return drawInspectorPanel();
     }
@@ -556,7 +620,7 @@ viz::Rgba8Image GuiApp::drawInspectorPanel() {
 }
 
 // The live error plot, or why there is none.
-void GuiApp::drawErrorPlotInto(viz::Canvas& c, const viz::Rect& area, int textScale) {
+void GuiApp::drawErrorPlotInto(viz::Canvas& c, const viz::Rect& area, float textScale) {
     const SessionSnapshot& s = *snap_;
     if (!s.reference) {
         c.rect(area, viz::Colour(0.10f, 0.10f, 0.11f, 1.f));

@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "gui_compare.h"
+#include "gui_presentation.h"
 #include "gui_state.h"
 #include "session/render_session.h"
 #include "viz/canvas.h"
@@ -66,6 +68,22 @@ public:
     // Set by shortcuts/buttons; the window loop writes the PNG after drawing.
     std::optional<std::string> takeWindowExport();
     void status(const std::string& message, bool error = false);
+    // The file the state field (Ctrl+S / Ctrl+O) names, e.g. the --state file.
+    void setStateFile(const std::string& path) { stateField_ = path; }
+    const std::string& stateFile() const { return stateField_; }
+    // What a header click does to these techniques: "3 of 4 on: click switches them off".
+    std::string toggleDescription(const std::vector<Technique>& list) const;
+    // Row/column header semantics: off when any possible one is on, else all on.
+    void toggleTechniques(const std::vector<Technique>& list);
+    // Text in the panels, relative to viz's scale 1 (12 px): follows the window's font.
+    float panelTextScale() const;
+
+    // Tours (gui_tour_window.cpp). openTour: a built-in NAME or a FILE; returns
+    // "" or the one-line error (file, step, field), keeping the current tour.
+    std::string openTour(const std::string& nameOrFile);
+    void goToStep(size_t i);  // applies the step's state (a restart; never waits for the render)
+    void setPresenting(bool on);
+    const TourPlayer& tourPlayer() const { return tour_; }
 
 private:
     // Windows (gui_windows.cpp)
@@ -92,6 +110,18 @@ private:
     void largeTechniqueWindow();
     void errorWindow();
     void shortcuts();
+    void compareWindow();
+    // Presentation mode (gui_tour_window.cpp).
+    void presentationBegin();  // keys, timed actions, the presentation layout
+    bool panelShown(const char* title) const;
+    void presentationKeys();
+    void timedActions();
+    void tourWindow();
+    void tourSteps();
+    void tourAuthoring();
+    void captionBand();
+    void addViewAsStep();
+    void freezeForComparison();
 
     // Commands
     bool loadScene(const std::string& name, int width, int height);
@@ -99,15 +129,16 @@ private:
     std::shared_ptr<const Scene> readScene(const std::string& name, int width, int height, const std::string& camera);
     void applySettings(const RenderSettings& s);
     void setTechniques(const TechniqueMask& mask);
-    void toggleTechniques(const std::vector<Technique>& list);
     void selectPixel(glm::ivec2 p);
     void findSample(const Technique& st);
     void exportPanel(Panel p);
+    // The display was resized (or a layout was loaded): windows fitted to it.
+    void followDisplay();
     void layoutGrid();
     void drawGridInto(viz::Canvas& c);
     void drawSceneInto(viz::Canvas& c, const viz::Rect& area, int fbHeight, bool labels);
     void requestTechniqueImages();
-    void drawErrorPlotInto(viz::Canvas& c, const viz::Rect& area, int textScale);
+    void drawErrorPlotInto(viz::Canvas& c, const viz::Rect& area, float textScale);
     // Into exportFb_ (width x height), read back.
     viz::Rgba8Image drawOffscreen(int width, int height, const std::function<void(viz::Canvas&)>& draw);
     viz::Rgba8Image drawInspectorPanel();
@@ -159,6 +190,18 @@ private:
     std::string status_;
     bool statusError_ = false;
     bool applyLayout_ = true;  // place the windows from st_.layout (or the default) next frame
+    glm::vec2 lastDisplay_{0.f};
+    bool showDescription_ = true;
+    Comparison compare_;
+    TourPlayer tour_;
+    bool showTour_ = false;
+    std::map<std::string, WindowLayout> savedLayout_;  // the user's layout while presenting
+    std::string tourField_, newStepTitle_, newStepCaption_;
+    bool showCompare_ = false;
+    bool showingPrevious_ = false;  // a restart has no samples yet: the render view keeps the last image
+    glm::ivec2 pixelField_{-1, -1};
+    uint64_t sampleField_ = 0;
+    bool pixelActive_ = false, sampleActive_ = false;
 };
 
 // "all", or "all,-s1t2,..." / "none,s0t2,..." (whichever is shorter).

@@ -1,5 +1,6 @@
 // `pathlab gui` (and `pathlab` alone): the window on a scene, or - without a
 // display or where no window opens - the headless fallback.
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include "gui_command_line.h"
@@ -24,6 +25,14 @@ int guiCommand(const GuiOptions& o) {
         return headlessFallback(o, e.what());
     }
     GuiApp app(o.state, o.threads, true);  // destroyed before the window: its framebuffers need the context
+    if (!o.stateFile.empty()) app.setStateFile(o.stateFile);
+    if (!o.tour.empty()) {
+        if (const std::string err = app.openTour(o.tour); !err.empty()) {
+            std::fprintf(stderr, "pathlab: --tour: %s\n", err.c_str());
+            return 2;
+        }
+        app.setPresenting(true);
+    }
     return runFrameLoop(*window, app, o);
 }
 
@@ -40,6 +49,7 @@ int runGui(const GuiCommandLine& cl, const CLI::App& command) {
     GuiOptions g = cl.gui;
     g.state = guiStateFromCommandLine(command, o, cl.stateFile, cl.reference);
     g.threads = o.threads;
+    g.stateFile = cl.stateFile;
     if (!cl.windowSize.empty()) {
         const Extent e = parseSize(cl.windowSize, "--window-size");
         g.windowWidth = e.width;
@@ -55,6 +65,7 @@ Subcommand addGuiCommand(CLI::App& cli) {
     GuiOptions& g = cl->gui;
     CLI::App* gui = cli.add_subcommand("gui", "open the window: progressive render, technique grid, path inspector");
     addRenderFlags(*gui, cl->flags);
+    gui->add_option("--tour", g.tour, "present a tour: a built-in NAME (pathlab tour --list) or a FILE.json");
     gui->add_option("--state", cl->stateFile, "state JSON file (saved from the GUI) to start from");
     gui->add_option("--reference", cl->reference,
                     "REF.exr (pathlab reference) or 'analytic': live error-against-time plot");

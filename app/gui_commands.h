@@ -14,6 +14,8 @@ struct GuiOptions {
     int frames = 0;             // > 0: quit after this many frames (tests)
     std::string screenshot;     // with frames: the window's last frame as PNG
     std::string saveState;      // on quit: the state as JSON
+    std::string stateFile;      // the state file it started from (the state field shows it)
+    std::string tour;           // a built-in tour or a tour file: start presenting it
     bool checkDrawing = false;  // tests: compare every incremental frame with a full redraw
     int windowWidth = 1600, windowHeight = 1000;
     float uiScale = 0.f;  // 0: from the monitor's content scale

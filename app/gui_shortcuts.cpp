@@ -15,6 +15,7 @@ const std::vector<Shortcut>& shortcutList() {
         {"+ / -", "exposure up / down half a stop"},
         {"0", "exposure 0"},
         {"F", "false colour on / off"},
+        {"Shift+F", "freeze the image (and the technique opened large) for the Compare window"},
         {"Z", "render view: fit / 1:1"},
         {"G", "technique grid: weighted / unweighted / MIS weight"},
         {"C", "scene view: cutaway on / off"},
@@ -25,6 +26,12 @@ const std::vector<Shortcut>& shortcutList() {
         {"Ctrl+E", "export the focused panel as PNG"},
         {"F12", "export the whole window as PNG"},
         {"F1 or H", "this help"},
+        {"T", "the Tour window (open, step through, author, save a tour)"},
+        {"F5", "present the tour (presentation mode)"},
+        {"Page Down / Page Up", "presentation: next / previous step (presenter remotes)"},
+        {"B", "presentation: blank the screen"},
+        {"A", "presentation: reveal / hide the answer"},
+        {"Esc", "presentation: back to the full window"},
         {"Ctrl+Q", "quit"},
     };
     return list;
@@ -48,6 +55,8 @@ void GuiApp::shortcuts() {
         session_->setPaused(st_.paused);
     }
     if (pressed(GLFW_KEY_R)) session_->reset();
+    if (pressed(GLFW_KEY_T)) showTour_ = !showTour_;
+    if (pressed(GLFW_KEY_F5)) setPresenting(true);
     if (pressed(GLFW_KEY_1) && s.algorithm != Algorithm::PT) {
         s.algorithm = Algorithm::PT;
         applySettings(s);
@@ -76,7 +85,9 @@ void GuiApp::shortcuts() {
         st_.toneMap.exposure = 0.f;
         toneMapDirty_ = true;
     }
-    if (pressed(GLFW_KEY_F)) {
+    if (pressed(GLFW_KEY_F) && io.KeyShift) {
+        freezeForComparison();
+    } else if (pressed(GLFW_KEY_F)) {
         st_.toneMap.mode =
             st_.toneMap.mode == viz::DisplayMode::FalseColour ? viz::DisplayMode::Srgb : viz::DisplayMode::FalseColour;
         toneMapDirty_ = true;

@@ -117,6 +117,13 @@ json stateToJson(const GuiState& s) {
     for (const auto& [name, w] : s.layout)
         j["layout"][name] = {
             {"pos", json::array({w.pos.x, w.pos.y})}, {"size", json::array({w.size.x, w.size.y})}, {"open", w.open}};
+    if (s.layoutDisplay.x > 0) j["layoutDisplay"] = json::array({s.layoutDisplay.x, s.layoutDisplay.y});
+    for (const ErrorCurve& c : s.errorCurves) {
+        json points = json::array();
+        for (const ErrorPoint& p : c.points)
+            points.push_back({p.seconds, p.spp, p.error.relMse, p.error.rmse, p.error.mape, p.error.mse});
+        j["errorCurves"].push_back({{"label", c.label}, {"maxLength", c.settings.maxLength}, {"points", points}});
+    }
     return j;
 }
 
@@ -244,6 +251,39 @@ void readLayout(const Reader& top, const json& j, GuiState& s) {
     }
 }
 
+// "layoutDisplay": [width, height]; "errorCurves": [{label, maxLength, points: [[s, spp, relMSE, RMSE, MAPE, MSE]]}].
+void readLayoutExtras(const json& j, GuiState& s) {
+    if (j.contains("layoutDisplay")) {
+        const json& v = j.at("layoutDisplay");
+        if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() || !(v[0].get<float>() > 0) ||
+            !(v[1].get<float>() > 0))
+            throw std::runtime_error("'layoutDisplay': expected [width, height] > 0");
+        s.layoutDisplay = {v[0].get<float>(), v[1].get<float>()};
+    }
+    if (!j.contains("errorCurves")) return;
+    const json& curves = j.at("errorCurves");
+    if (!curves.is_array()) throw std::runtime_error("'errorCurves': expected an array");
+    for (size_t i = 0; i < curves.size(); ++i) {
+        const json& c = curves[i];
+        const std::string where = "'errorCurves[" + std::to_string(i) + "]";
+        if (!c.is_object() || !c.value("label", json()).is_string() || !c.value("points", json()).is_array())
+            throw std::runtime_error(where + "': expected {label, maxLength, points}");
+        ErrorCurve curve;
+        curve.label = c.at("label").get<std::string>();
+        curve.settings.maxLength = c.value("maxLength", curve.settings.maxLength);
+        for (const json& p : c.at("points")) {
+            if (!p.is_array() || p.size() != 6)
+                throw std::runtime_error(where + ".points': expected [seconds, spp, relMSE, RMSE, MAPE, MSE]");
+            for (const json& v : p)
+                if (!v.is_number()) throw std::runtime_error(where + ".points': expected numbers");
+            curve.points.push_back({p[0].get<double>(),
+                                    p[1].get<uint64_t>(),
+                                    {p[2].get<double>(), p[3].get<double>(), p[4].get<double>(), p[5].get<double>()}});
+        }
+        s.errorCurves.push_back(std::move(curve));
+    }
+}
+
 }  // namespace
 
 GuiState stateFromJson(const json& j) {
@@ -263,6 +303,7 @@ GuiState stateFromJson(const json& j) {
     readGrid(top, j, s);
     readInspector(top, j, s);
     readLayout(top, j, s);
+    readLayoutExtras(j, s);
     return s;
 }
 

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include "analysis/error_curve.h"
 #include "renderer/bpt.h"
 #include "renderer/film.h"
 #include "viz/orbit_camera.h"
@@ -40,6 +41,8 @@ struct GuiState {
     uint64_t sample = 0;
     int step = -1;                               // path inspector: last revealed step, -1 = all
     std::map<std::string, WindowLayout> layout;  // by window title; empty: the default layout
+    glm::vec2 layoutDisplay{0.f};                // the window size the layout was made for (0: unknown)
+    std::vector<ErrorCurve> errorCurves;         // error against time of earlier configurations
 };
 
 nlohmann::json stateToJson(const GuiState& s);

@@ -51,7 +51,10 @@ GuiWindow::GlfwBackend::GlfwBackend(GLFWwindow* window) { ImGui_ImplGlfw_InitFor
 GuiWindow::GlfwBackend::~GlfwBackend() { ImGui_ImplGlfw_Shutdown(); }
 
 GuiWindow::GuiWindow(int width, int height, float uiScale)
-    : window_(width, height), imgui_(uiScaleFor(window_.handle, uiScale)), platform_(window_.handle) {
+    : window_(width, height),
+      imgui_(uiScaleFor(window_.handle, uiScale)),
+      platform_(window_.handle),
+      scaler_(uiScaleFor(window_.handle, uiScale)) {
     glfwSetWindowUserPointer(window_.handle, this);
     glfwSetWindowRefreshCallback(
         window_.handle, [](GLFWwindow* w) { static_cast<GuiWindow*>(glfwGetWindowUserPointer(w))->exposed_ = true; });
@@ -64,6 +67,9 @@ void GuiWindow::pollEvents() { glfwPollEvents(); }
 void GuiWindow::waitEvents(double seconds) { glfwWaitEventsTimeout(seconds); }
 
 void GuiWindow::newFrame() {
+    int w = 0, h = 0;
+    glfwGetWindowSize(window_.handle, &w, &h);
+    scaler_.update(float(w), float(h), true);
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();

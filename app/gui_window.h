@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include "gui_imgui.h"
+#include "gui_style.h"
 #include "parse_values.h"
 
 struct GLFWwindow;
@@ -21,7 +22,8 @@ struct WindowUnavailable : std::runtime_error {
 
 class GuiWindow {
 public:
-    // `uiScale` <= 0: the monitor's content scale (clamped to 1..3).
+    // `uiScale` <= 0: the monitor's content scale (clamped to 1..3); the
+    // window's size scales it further (gui_style.h).
     // Throws WindowUnavailable, or std::runtime_error when Dear ImGui cannot start.
     GuiWindow(int width, int height, float uiScale);
     GuiWindow(const GuiWindow&) = delete;
@@ -62,6 +64,7 @@ private:
     ImGuiContextOwner imgui_;
     GlfwBackend platform_;
     ImGuiOpenGl3Backend renderer_;
+    UiScaler scaler_;
     bool exposed_ = true;
 };
 

@@ -3,6 +3,7 @@
 #include <imgui_stdlib.h>
 #include <cmath>
 #include "gui_app.h"
+#include "gui_layout.h"
 #include "gui_shortcuts.h"
 #include "scenes/scene_library.h"
 #include "viz/inspector_table.h"
@@ -44,20 +45,21 @@ std::string counterText(const SampleCounters& c) {
 }
 }  // namespace
 
-// Places a window: from the loaded layout, else the default (fractions of the display).
-static bool beginPanel(GuiState& st, bool apply, const char* name, ImVec2 pos, ImVec2 size, bool* open = nullptr,
-                       ImGuiWindowFlags flags = 0) {
+// Places a window: from the loaded layout (fitted to the display), else the default (defaultLayout).
+static bool beginPanel(GuiState& st, bool apply, const char* name, bool* open = nullptr, ImGuiWindowFlags flags = 0) {
     ImVec2 d = ImGui::GetIO().DisplaySize;
     if (apply) {
         auto it = st.layout.find(name);
+        WindowLayout w;
         if (it != st.layout.end() && it->second.size.x > 0) {
-            ImGui::SetNextWindowPos(ImVec2(it->second.pos.x, it->second.pos.y), ImGuiCond_Always);
-            ImGui::SetNextWindowSize(ImVec2(it->second.size.x, it->second.size.y), ImGuiCond_Always);
+            w = it->second;
             if (open) *open = it->second.open;
         } else {
-            ImGui::SetNextWindowPos(ImVec2(pos.x * d.x, pos.y * d.y), ImGuiCond_Always);
-            ImGui::SetNextWindowSize(ImVec2(size.x * d.x, size.y * d.y), ImGuiCond_Always);
+            w = defaultLayout(name, {d.x, d.y}, ImGui::GetFontSize(), !st.reference.empty());
         }
+        w = fitInside(w, {d.x, d.y});
+        ImGui::SetNextWindowPos(ImVec2(w.pos.x, w.pos.y), ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2(w.size.x, w.size.y), ImGuiCond_Always);
     }
     if (open && !*open) {
         st.layout[name].open = false;
@@ -70,17 +72,24 @@ static bool beginPanel(GuiState& st, bool apply, const char* name, ImVec2 pos, I
 }
 
 void GuiApp::frame() {
+    followDisplay();
+    presentationBegin();
     update(true);
     nextHovered_.reset();
-    controlsWindow();
-    renderWindow();
-    sceneWindow();
-    gridWindow();
-    inspectorWindow();
-    errorWindow();
-    largeTechniqueWindow();
-    helpWindow();
-    shortcuts();
+    if (panelShown("Controls")) controlsWindow();
+    if (panelShown("Render")) renderWindow();
+    if (panelShown("Scene")) sceneWindow();
+    if (panelShown("Techniques")) gridWindow();
+    if (panelShown("Path inspector")) inspectorWindow();
+    if (panelShown("Error vs time")) errorWindow();
+    if (!tour_.presenting) {
+        largeTechniqueWindow();
+        compareWindow();
+        helpWindow();
+        tourWindow();
+        shortcuts();
+    }
+    captionBand();
     hovered_ = nextHovered_;
     applyLayout_ = false;
     placeErrorWindow_ = false;
@@ -88,7 +97,7 @@ void GuiApp::frame() {
 }
 
 void GuiApp::controlsWindow() {
-    if (!beginPanel(st_, applyLayout_, "Controls", {0.f, 0.f}, {0.2f, 1.f})) {
+    if (!beginPanel(st_, applyLayout_, "Controls")) {
         ImGui::End();
         return;
     }
@@ -123,7 +132,7 @@ void GuiApp::sceneControls() {
         for (const auto& e : scenes::builtinScenes())
             if (ImGui::Selectable(e.name.c_str(), e.name == st_.scene)) {
                 if (loadScene(e.name, st_.width, st_.height)) sceneField_ = e.name;
-            } else if (ImGui::IsItemHovered()) {
+            } else if (showDescription_ && ImGui::IsItemHovered()) {
                 ImGui::BeginTooltip();
                 ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.f);
                 ImGui::TextUnformatted(e.summary.c_str());
@@ -133,10 +142,16 @@ void GuiApp::sceneControls() {
         ImGui::EndCombo();
     }
     ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 3.5f);
-    ImGui::InputText("##file", &sceneField_);
+    const bool enter = ImGui::InputText("##file", &sceneField_, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    if (ImGui::Button("load")) loadScene(sceneField_, st_.width, st_.height);
+    if (ImGui::Button("load") || enter) loadScene(sceneField_, st_.width, st_.height);
     if (scene_ && ImGui::IsItemHovered()) ImGui::SetTooltip("a built-in name (with :params) or a .gltf/.glb file");
+    ImGui::Checkbox("show the scene's description", &showDescription_);
+    if (showDescription_ && scene_) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kDimColour);
+        ImGui::TextWrapped("%s", scene_->description.c_str());
+        ImGui::PopStyleColor();
+    }
 }
 
 // Render settings: every change restarts the accumulation.
@@ -183,7 +198,11 @@ void GuiApp::renderControls() {
     if (changed) applySettings(s);
     if (scene_) {
         std::string warn = viz::uncoveredWarning(uiPlan());
-        if (!warn.empty()) ImGui::TextColored(kErrorColour, "%s", warn.c_str());
+        if (!warn.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+            ImGui::TextWrapped("%s", warn.c_str());
+            ImGui::PopStyleColor();
+        }
     }
 }
 
@@ -196,13 +215,13 @@ void GuiApp::runControls() {
     ImGui::SameLine();
     if (ImGui::Button("reset (R)")) session_->reset();
     int spp = st_.targetSpp;
-    ImGui::SetNextItemWidth(110);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.f);
     if (ImGui::InputInt("target spp", &spp, 0, 0)) {
         st_.targetSpp = std::max(0, spp);
         session_->setTarget(st_.targetSpp, st_.targetSeconds);
     }
     double secs = st_.targetSeconds;
-    ImGui::SetNextItemWidth(110);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.f);
     if (ImGui::InputDouble("target s", &secs, 0, 0, "%.1f")) {
         st_.targetSeconds = std::max(0.0, secs);
         session_->setTarget(st_.targetSpp, st_.targetSeconds);
@@ -245,7 +264,8 @@ void GuiApp::referenceControls() {
     ImGui::SameLine();
     if (ImGui::SmallButton("none")) loadReference("");
     ImGui::SameLine();
-    if (ImGui::SmallButton("clear earlier curves")) session_->clearErrorHistory();
+    if (ImGui::SmallButton("clear curves")) session_->clearErrorHistory();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("forget the earlier configurations' error curves");
 }
 
 // State file and PNG exports.
@@ -263,6 +283,8 @@ void GuiApp::stateControls() {
     }
     if (ImGui::SmallButton("the whole window (F12)")) windowExport_ = exportDir_ + "/window.png";
     if (ImGui::Button("help (F1)")) showHelp_ = !showHelp_;
+    ImGui::SameLine();
+    if (ImGui::Button("tour (T)")) showTour_ = !showTour_;
 }
 
 void GuiApp::statsWindow() {
@@ -302,18 +324,25 @@ void GuiApp::statsWindow() {
 }
 
 void GuiApp::renderWindow() {
-    if (!beginPanel(st_, applyLayout_, "Render", {0.2f, 0.f}, {0.36f, 0.6f}, nullptr,
+    if (!beginPanel(st_, applyLayout_, "Render", nullptr,
                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | kImageWindow)) {
         ImGui::End();
         return;
     }
     if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows)) focusedPanel_ = Panel::Render;
+    if (ImGui::SmallButton("freeze (Shift+F)")) freezeForComparison();
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("keep this image (and the technique opened large) to compare later configurations with");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("compare")) showCompare_ = !showCompare_;
+    ImGui::SameLine();
     for (const std::string& line : [&] {
              const SessionStats& st = snap_->stats;
              char buf[200];
-             std::snprintf(buf, sizeof buf, "%llu spp  %.1f s  %.3f M samples/s  %s", (unsigned long long)st.spp,
+             std::snprintf(buf, sizeof buf, "%llu spp  %.1f s  %.3f M samples/s  %s%s", (unsigned long long)st.spp,
                            st.seconds, st.samplesPerSecond * 1e-6,
-                           st.generation == 0 ? "starting" : sessionStateName(st.state));
+                           st.generation == 0 ? "starting" : sessionStateName(st.state),
+                           showingPrevious_ ? "  (showing the previous image until the new one has samples)" : "");
              return std::vector<std::string>{buf};
          }())
         ImGui::TextUnformatted(line.c_str());
@@ -368,8 +397,9 @@ void GuiApp::renderWindow() {
 void GuiApp::sceneWindow() {
     const bool withPlot = !st_.reference.empty();
     if (placeErrorWindow_) st_.layout.erase("Scene");
-    if (!beginPanel(st_, applyLayout_ || placeErrorWindow_, "Scene", {0.56f, 0.f}, {0.44f, withPlot ? 0.32f : 0.6f},
-                    nullptr, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | kImageWindow)) {
+    (void)withPlot;
+    if (!beginPanel(st_, applyLayout_ || placeErrorWindow_, "Scene", nullptr,
+                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | kImageWindow)) {
         ImGui::End();
         return;
     }
@@ -415,8 +445,7 @@ void GuiApp::sceneWindow() {
 }
 
 void GuiApp::gridWindow() {
-    if (!beginPanel(st_, applyLayout_, "Techniques", {0.2f, 0.6f}, {0.5f, 0.4f}, nullptr,
-                    ImGuiWindowFlags_HorizontalScrollbar | kImageWindow)) {
+    if (!beginPanel(st_, applyLayout_, "Techniques", nullptr, ImGuiWindowFlags_HorizontalScrollbar | kImageWindow)) {
         ImGui::End();
         return;
     }
@@ -438,25 +467,26 @@ void GuiApp::gridToolbar() {
     kindChanged |= ImGui::RadioButton("MIS weight (G)", &kind, int(Film::TechniqueImage::Weight));
     if (kindChanged) st_.gridKind = Film::TechniqueImage(kind);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(120);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.f);
     ImGui::SliderInt("thumbnail", &thumbnailSize_, 24, 160, "%d px");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("at UI scale 1 (the grid scales with the window)");
     const int K = st_.settings.maxLength;
     ImGui::TextUnformatted("toggle:");
     for (int t = 0; t <= K + 1; ++t) {
         ImGui::SameLine();
         std::string label = "t=" + std::to_string(t);
-        if (ImGui::SmallButton(label.c_str())) {
-            std::vector<Technique> list;
-            for (int k = std::max(1, t - 1); k <= K; ++k)
-                if (k + 1 - t >= 0) list.push_back({k + 1 - t, t});
-            toggleTechniques(list);
-        }
+        std::vector<Technique> list;
+        for (int k = std::max(1, t - 1); k <= K; ++k)
+            if (k + 1 - t >= 0) list.push_back({k + 1 - t, t});
+        if (ImGui::SmallButton(label.c_str())) toggleTechniques(list);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("t=%d: %s", t, toggleDescription(list).c_str());
     }
     ImGui::SameLine();
     if (ImGui::SmallButton("all")) setTechniques(TechniqueMask::all(K));
     ImGui::SameLine();
     if (ImGui::SmallButton("none")) setTechniques(TechniqueMask::parse("none", K));
-    ImGui::TextColored(kDimColour, "click a box: on/off, a cell: open large, k=/s= headers: the whole row/column");
+    ImGui::TextColored(
+        kDimColour, "click a box: on/off, a cell: open large, k=/s= headers: the row/column off if any is on, else on");
 }
 
 // The grid scrolls inside the window: only its visible part is drawn
@@ -499,19 +529,17 @@ void GuiApp::gridHover() {
     if (hit.kind == viz::GridHit::Cell || hit.kind == viz::GridHit::Checkbox) {
         gridCellHover(hit);
     } else if (hit.kind == viz::GridHit::Row) {
-        ImGui::SetTooltip("click: all techniques of length k=%d on/off", hit.k);
-        if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-            std::vector<Technique> list;
-            for (int s = 0; s <= hit.k + 1; ++s) list.push_back({s, hit.k + 1 - s});
-            toggleTechniques(list);
-        }
+        std::vector<Technique> list;
+        for (int s = 0; s <= hit.k + 1; ++s) list.push_back({s, hit.k + 1 - s});
+        ImGui::SetTooltip("k=%d: %s\n(a header switches its techniques off when any is on, else on)", hit.k,
+                          toggleDescription(list).c_str());
+        if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) toggleTechniques(list);
     } else if (hit.kind == viz::GridHit::Column) {
-        ImGui::SetTooltip("click: all techniques with s=%d on/off", hit.s);
-        if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-            std::vector<Technique> list;
-            for (int k = std::max(1, hit.s - 1); k <= K; ++k) list.push_back({hit.s, k + 1 - hit.s});
-            toggleTechniques(list);
-        }
+        std::vector<Technique> list;
+        for (int k = std::max(1, hit.s - 1); k <= K; ++k) list.push_back({hit.s, k + 1 - hit.s});
+        ImGui::SetTooltip("s=%d: %s\n(a header switches its techniques off when any is on, else on)", hit.s,
+                          toggleDescription(list).c_str());
+        if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) toggleTechniques(list);
     }
 }
 
@@ -556,7 +584,7 @@ void GuiApp::errorWindow() {
     if (st_.reference.empty()) return;
     if (placeErrorWindow_) st_.layout.erase("Error vs time");
     bool open = true;
-    if (!beginPanel(st_, applyLayout_ || placeErrorWindow_, "Error vs time", {0.56f, 0.32f}, {0.44f, 0.28f}, &open,
+    if (!beginPanel(st_, applyLayout_ || placeErrorWindow_, "Error vs time", &open,
                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | kImageWindow)) {
         ImGui::End();
         if (!open) loadReference("");
@@ -573,13 +601,14 @@ void GuiApp::errorWindow() {
     ImVec2 avail = ImGui::GetContentRegionAvail();
     int w = std::max(16, int(avail.x)), h = std::max(16, int(avail.y));
     const size_t earlier = s.errorHistory ? s.errorHistory->size() : 0;
-    std::string k = key("%p %llu %zu %zu %d %d", (const void*)s.reference.get(),
-                        (unsigned long long)s.errorCurve.generation, s.errorCurve.points.size(), earlier, w, h);
+    std::string k =
+        key("%p %llu %zu %zu %d %d %g", (const void*)s.reference.get(), (unsigned long long)s.errorCurve.generation,
+            s.errorCurve.points.size(), earlier, w, h, panelTextScale());
     if (k != errorKey_) {
         errorFb_.resize(w, h);
         errorFb_.bind();
         canvas_->begin(w, h);
-        drawErrorPlotInto(*canvas_, {0, 0, float(w), float(h)}, 1);
+        drawErrorPlotInto(*canvas_, {0, 0, float(w), float(h)}, panelTextScale());
         canvas_->end();
         errorKey_ = k;
     }
@@ -630,7 +659,7 @@ void GuiApp::largeTechniqueWindow() {
 }
 
 void GuiApp::inspectorWindow() {
-    if (!beginPanel(st_, applyLayout_, "Path inspector", {0.7f, 0.6f}, {0.3f, 0.4f})) {
+    if (!beginPanel(st_, applyLayout_, "Path inspector")) {
         ImGui::End();
         return;
     }
@@ -653,15 +682,19 @@ void GuiApp::inspectorWindow() {
 
 // The pixel, the sample, "next", and "find a sample where (s,t) contributes".
 void GuiApp::inspectorControls() {
-    int pixel[2] = {st_.pixel ? st_.pixel->x : -1, st_.pixel ? st_.pixel->y : -1};
-    ImGui::SetNextItemWidth(140);
-    if (ImGui::InputInt2("pixel", pixel, ImGuiInputTextFlags_EnterReturnsTrue)) selectPixel({pixel[0], pixel[1]});
+    // Typed values apply on Enter or when the focus leaves the field.
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.f);
+    if (!pixelActive_) pixelField_ = {st_.pixel ? st_.pixel->x : -1, st_.pixel ? st_.pixel->y : -1};
+    ImGui::InputInt2("pixel", &pixelField_.x);
+    pixelActive_ = ImGui::IsItemActive();
+    if (ImGui::IsItemDeactivatedAfterEdit()) selectPixel(pixelField_);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(110);
-    uint64_t sample = st_.sample;
-    if (ImGui::InputScalar("sample", ImGuiDataType_U64, &sample, nullptr, nullptr, nullptr,
-                           ImGuiInputTextFlags_EnterReturnsTrue)) {
-        st_.sample = sample;
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.f);
+    if (!sampleActive_) sampleField_ = st_.sample;
+    ImGui::InputScalar("sample", ImGuiDataType_U64, &sampleField_);
+    sampleActive_ = ImGui::IsItemActive();
+    if (ImGui::IsItemDeactivatedAfterEdit()) {
+        st_.sample = sampleField_;
         st_.step = -1;
     }
     ImGui::SameLine();
@@ -672,7 +705,7 @@ void GuiApp::inspectorControls() {
     // "A sample with a non-zero contribution of technique (s,t)".
     TechniquePlan plan = uiPlan();
     std::string current = "(" + std::to_string(findTechnique_.s) + "," + std::to_string(findTechnique_.t) + ")";
-    ImGui::SetNextItemWidth(80);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4.5f);
     if (ImGui::BeginCombo("##find", current.c_str())) {
         for (const TechniqueInfo& i : plan.all())
             if (i.possible && i.enabled) {

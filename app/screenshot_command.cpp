@@ -10,6 +10,7 @@
 #include "gui_command_line.h"
 #include "gui_commands.h"
 #include "gui_imgui.h"
+#include "gui_style.h"
 #include "parse_values.h"
 #include "render_flags.h"
 #include "subcommands.h"
@@ -23,6 +24,8 @@ viz::Rgba8Image drawWindowOffscreen(GuiApp& app, int width, int height, int fram
     io.DisplaySize = ImVec2(float(width), float(height));
     io.DeltaTime = 1.f / 60.f;
     ImGuiOpenGl3Backend renderer;
+    UiScaler scaler(uiScale);
+    scaler.update(float(width), float(height), true);
     viz::Framebuffer fb;
     fb.resize(width, height);
     for (int f = 0; f < std::max(frames, 1); ++f) {

@@ -238,12 +238,9 @@ ClassroomScene glassSphereBlack() {
     Scene sc;
     sc.name = "glass-sphere-black";
     sc.description =
-        "The lecture's quiz: why is the glass sphere black under light tracing (--algo lt)? A glass sphere (r 0.6, "
-        "IOR 1.5) on a checkered diffuse floor, under an area light. Light tracing keeps only t<=1: a light subpath "
-        "vertex is connected straight to the pinhole. A point seen on the glass would have to be such a vertex, but "
-        "a connection at a purely specular vertex has zero density (its BSDF is a delta), and t=0 (a light path "
-        "hitting the lens) is impossible with a pinhole. Everything seen through or in the glass is missing, so the "
-        "sphere is black; path tracing and BPT (s=0 or connections further along the eye path) show it.";
+        "A glass sphere (r 0.6, IOR 1.5) on a checkered diffuse floor in front of a wall, under a small area light "
+        "(0.5 x 0.5 at height 3.5). The scene of the lecture's light tracing quiz: compare light tracing (--algo lt) "
+        "with path tracing and BPT.";
     sc.textures.push_back(checker(64, 8, Rgb(0.7f), Rgb(0.15f)));
     Material floorMat = diffuse("checkered floor", Rgb(1.f));
     floorMat.diffuseTexture = 0;

@@ -8,6 +8,7 @@ PKGS=(
   libcli11-dev libgtest-dev libbenchmark-dev
   libglfw3-dev libimgui-dev libepoxy-dev libgl-dev libegl-dev libegl1-mesa-dev
   libosmesa6-dev libgl1-mesa-dri libgbm-dev xvfb xauth xdotool
+  fonts-dejavu-core libfontconfig-dev
   clang-14 libclang-rt-14-dev clang-format python3
 )
 missing=()

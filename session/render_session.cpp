@@ -140,6 +140,15 @@ void RenderSession::clearErrorHistory() {
     wake_.notify_all();
 }
 
+void RenderSession::setErrorHistory(std::vector<ErrorCurve> curves) {
+    {
+        std::lock_guard lk(mutex_);
+        restoredHistory_ = std::make_shared<std::vector<ErrorCurve>>(std::move(curves));
+        ++commands_;
+    }
+    wake_.notify_all();
+}
+
 std::shared_ptr<const SessionSnapshot> RenderSession::snapshot() const {
     std::lock_guard lk(mutex_);
     if ((restart_ || resetRequested_ || quit_) && renderer_) renderer_->cancel();
@@ -227,6 +236,7 @@ void RenderSession::publish(bool withTechniques) {
             history_ = std::make_shared<std::vector<ErrorCurve>>();
         if (referenceChanged_) curve_ = {};  // its points so far were against the old reference
         referenceChanged_ = keepHistory_ = clearHistory_ = false;
+        if (restoredHistory_) history_ = std::move(restoredHistory_);
         request = request_;
         requestChanged_ = false;
         snap->commands = commands_;

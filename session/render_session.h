@@ -100,6 +100,9 @@ public:
     void setReference(std::shared_ptr<const ReferenceImages> reference, bool keepHistory = false);
     // Forget the curves of earlier configurations (the running one goes on).
     void clearErrorHistory();
+    // Replace the earlier configurations' curves (e.g. from a saved state);
+    // applied after the commands given before it.
+    void setErrorHistory(std::vector<ErrorCurve> curves);
     // Curves of this many earlier configurations are kept (the oldest goes first).
     static constexpr size_t kErrorHistory = 8;
 
@@ -158,6 +161,7 @@ private:
     // Render-thread only: the error curves.
     ErrorCurve curve_;
     std::shared_ptr<const std::vector<ErrorCurve>> history_ = std::make_shared<std::vector<ErrorCurve>>();
+    std::shared_ptr<const std::vector<ErrorCurve>> restoredHistory_;  // setErrorHistory, for the next publish
     std::thread thread_;
 };
 

@@ -43,6 +43,9 @@ if(TARGET pathlab_viz)
   # The window under simulated input (xdotool): incremental drawing = full redraw.
   add_test(NAME gui_interaction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_interaction.sh $<TARGET_FILE:pathlab>)
   set_tests_properties(gui_interaction PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  # Presentation mode stepped with Page Down / Page Up, layout fitting, a setting changed while paused.
+  add_test(NAME gui_tour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_tour.sh $<TARGET_FILE:pathlab> $<TARGET_FILE:gui_png_check>)
+  set_tests_properties(gui_tour PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
 # The tree is formatted as .clang-format says, and no function in renderer/
 # is longer than 100 lines.

@@ -191,3 +191,20 @@ TEST(GridLayoutTest, HitsFindCellsBoxesAndHeaders) {
     Rect empty = l.cell(1, 4);  // k = 1 has only s = 0..2
     EXPECT_EQ(gridHit(l, {empty.x0 + 3, empty.y0 + 3}).kind, GridHit::None);
 }
+
+// A header click: off when any possible technique of the row is on, else on
+// (a row with its (0,3) off switches off, not back on).
+TEST(TechniqueGrid, HeaderToggleSwitchesOffWhenAnyIsOn) {
+    const Scene scene = scenes::loadScene("cornell-smallvcm-diffuse", 8, 8);
+    const int K = 3;
+    const std::vector<Technique> row2{{0, 3}, {1, 2}, {2, 1}, {3, 0}};
+    TechniqueMask mask = TechniqueMask::parse("all,-s0t3", K);
+    TechniquePlan plan(scene, K, mask);
+    TechniqueMask off = headerToggle(mask, plan, row2);
+    for (const Technique& t : row2) EXPECT_FALSE(off.enabled(t.s, t.t)) << t.s << "," << t.t;
+    EXPECT_TRUE(off.enabled(1, 1));  // other rows untouched
+    EXPECT_NE(headerToggleText(mask, plan, row2).find("click switches them off"), std::string::npos);
+    TechniqueMask on = headerToggle(off, plan, row2);
+    for (const Technique& t : row2) EXPECT_TRUE(on.enabled(t.s, t.t)) << t.s << "," << t.t;
+    EXPECT_NE(headerToggleText(off, plan, row2).find("0 of"), std::string::npos);
+}

@@ -12,6 +12,8 @@
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OSMESA REQUIRED osmesa)
+# The text font (font.cpp): found through fontconfig when not where Debian puts it.
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 
 # Every GL dispatch pointer libepoxy declares (epoxy_glXxx in gl_generated.h),
 # as the X-macro list epoxy_gl_all.h for the OSMesa traps.
@@ -29,4 +31,4 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/epoxy_gl_all.h
 file(GLOB PATHLAB_VIZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(pathlab_viz STATIC ${PATHLAB_VIZ_SOURCES})
 target_include_directories(pathlab_viz PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${OSMESA_INCLUDE_DIRS})
-target_link_libraries(pathlab_viz PUBLIC pathlab_session pathlab_analysis pathlab_renderer PkgConfig::EPOXY PkgConfig::EGL ${CMAKE_DL_LIBS} PRIVATE PkgConfig::STB)
+target_link_libraries(pathlab_viz PUBLIC pathlab_session pathlab_analysis pathlab_renderer PkgConfig::EPOXY PkgConfig::EGL ${CMAKE_DL_LIBS} PRIVATE PkgConfig::STB PkgConfig::FONTCONFIG)

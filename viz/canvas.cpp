@@ -1,8 +1,6 @@
 #include "canvas.h"
 #include <cmath>
 
-#include <stb_easy_font.h>
-
 namespace pl::viz {
 
 namespace {
@@ -137,30 +135,50 @@ void Canvas::ring(glm::vec2 centre, float radius, float width, const Colour& c) 
     }
 }
 
-float Canvas::textWidth(const std::string& s, int scale) {
-    return float(stb_easy_font_width(const_cast<char*>(s.c_str())) * scale);
-}
+float Canvas::textWidth(const std::string& s, float scale) { return Font::standard().width(s, textHeight(scale)); }
 
-float Canvas::textHeight(int scale) { return 10.f * float(scale); }
+float Canvas::textHeight(float scale) { return kPixelsPerScale * scale; }
 
-float Canvas::text(float x, float y, const std::string& s, int scale, const Colour& c) {
-    if (s.empty()) return 0.f;
-    // stb_easy_font emits quads of 4 vertices (x, y, z, rgba8) = 16 bytes.
-    std::vector<char> buffer(s.size() * 1024 + 64);  // up to 16 segments of 64 bytes per glyph
-    int quads = stb_easy_font_print(0.f, 0.f, const_cast<char*>(s.c_str()), nullptr, buffer.data(), int(buffer.size()));
-    const float* v = reinterpret_cast<const float*>(buffer.data());
-    const float k = float(scale);
-    for (int q = 0; q < quads; ++q) {
-        glm::vec2 p[4];
-        for (int i = 0; i < 4; ++i) p[i] = {x + v[(q * 4 + i) * 4] * k, y + v[(q * 4 + i) * 4 + 1] * k};
-        quad(p[0], p[1], p[2], p[3], c);
+const Canvas::Atlas& Canvas::atlas(float pixelHeight) {
+    const int key = std::max(1, int(std::lround(pixelHeight * 4.f)));
+    auto& slot = atlases_[key];
+    if (!slot) {
+        slot = std::make_unique<Atlas>();
+        slot->glyphs = Font::standard().rasterise(float(key) * 0.25f);
+        // White, with the glyph coverage as alpha (the shader multiplies by the colour).
+        Rgba8Image img(slot->glyphs.width, slot->glyphs.height);
+        for (size_t i = 0; i < slot->glyphs.coverage.size(); ++i) {
+            uint8_t* p = &img.pixels[i * 4];
+            p[0] = p[1] = p[2] = 255;
+            p[3] = slot->glyphs.coverage[i];
+        }
+        slot->texture.upload(img, true);
     }
-    return textWidth(s, scale);
+    return *slot;
 }
 
-float Canvas::label(float x, float y, const std::string& s, int scale, const Colour& c, const Colour& box) {
+float Canvas::text(float x, float y, const std::string& s, float scale, const Colour& c) {
+    if (s.empty() || !(scale > 0.f)) return 0.f;
+    const Atlas& a = atlas(textHeight(scale));
+    // Pen on whole pixels: the glyphs' coverage lands on the pixel grid as rasterised.
+    float penX = std::round(x);
+    const float baseline = std::round(y + a.glyphs.ascent);
+    for (uint32_t cp : decodeUtf8(s)) {
+        const Glyph& g = a.glyphs.glyph(cp);
+        if (g.x1 > g.x0) {
+            const float gx = std::round(penX);
+            quad({gx + g.x0, baseline + g.y0}, {gx + g.x1, baseline + g.y0}, {gx + g.x1, baseline + g.y1},
+                 {gx + g.x0, baseline + g.y1}, c, a.texture.id(), {g.u0, g.v0}, {g.u1, g.v0}, {g.u1, g.v1},
+                 {g.u0, g.v1});
+        }
+        penX += g.advance;
+    }
+    return penX - std::round(x);
+}
+
+float Canvas::label(float x, float y, const std::string& s, float scale, const Colour& c, const Colour& box) {
     float w = textWidth(s, scale);
-    rect({x - 2.f * scale, y - 1.f * scale, x + w + 1.f * scale, y + textHeight(scale) - 1.f * scale}, box);
+    rect({x - 2.f * scale, y - 1.f * scale, x + w + 2.f * scale, y + textHeight(scale) + 1.f * scale}, box);
     return text(x, y, s, scale, c);
 }
 

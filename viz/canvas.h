@@ -1,12 +1,15 @@
 // 2D drawing in pixel coordinates (origin top-left, y down) into the bound
 // framebuffer: rectangles, lines (solid and dashed), discs, textured quads
-// and text (stb_easy_font's vector glyphs, scaled by whole numbers so that
-// they stay crisp). Everything is batched and drawn in order by end().
+// and anti-aliased text in the TrueType font of font.h at any scale (one
+// glyph atlas per text size, rasterised on first use). Everything is batched
+// and drawn in order by end().
 #pragma once
 #include <glm/glm.hpp>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
+#include "font.h"
 #include "gl_resources.h"
 
 namespace pl::viz {
@@ -39,17 +42,20 @@ public:
     void disc(glm::vec2 centre, float radius, const Colour& c);
     void ring(glm::vec2 centre, float radius, float width, const Colour& c);
     void triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c, const Colour& col);
-    // Text with its top-left corner at (x, y); returns the advance width.
-    float text(float x, float y, const std::string& s, int scale, const Colour& c);
+    // Text with its top-left corner at (x, y), textHeight(scale) pixels high
+    // (any scale > 0, not only whole ones); returns the advance width.
+    float text(float x, float y, const std::string& s, float scale, const Colour& c);
     // Text on a dark box, for labels over images.
-    float label(float x, float y, const std::string& s, int scale, const Colour& c, const Colour& box);
+    float label(float x, float y, const std::string& s, float scale, const Colour& c, const Colour& box);
     void image(GLuint texture, const Rect& r, glm::vec2 uv0 = {0, 0}, glm::vec2 uv1 = {1, 1},
                const Colour& tint = Colour(1.f));
     void pushClip(const Rect& r);
     void popClip();
 
-    static float textWidth(const std::string& s, int scale);
-    static float textHeight(int scale);  // one line, ascender to descender
+    // In Font::standard(); the text height in pixels is kPixelsPerScale * scale.
+    static constexpr float kPixelsPerScale = 12.f;
+    static float textWidth(const std::string& s, float scale);
+    static float textHeight(float scale);  // one line, ascender to descender
 
 private:
     struct Vertex {
@@ -66,7 +72,14 @@ private:
               glm::vec2 ua = {0, 0}, glm::vec2 ub = {0, 0}, glm::vec2 uc = {0, 0}, glm::vec2 ud = {0, 0});
     void push(const Vertex& v, GLuint tex);
 
+    struct Atlas {
+        GlyphAtlas glyphs;
+        Texture texture;
+    };
+    const Atlas& atlas(float pixelHeight);
+
     std::unique_ptr<ShaderProgram> shader_;
+    std::map<int, std::unique_ptr<Atlas>> atlases_;  // by pixel height in quarter pixels
     GLuint vao_ = 0, vbo_ = 0, white_ = 0;
     int width_ = 0, height_ = 0;
     glm::vec2 origin_{0.f};

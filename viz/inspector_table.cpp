@@ -43,7 +43,8 @@ TextTable techniqueTable(const PathRecord& rec) {
     return t;
 }
 
-float drawTable(Canvas& c, float x, float y, const TextTable& table, int scale, int highlightRow, const Colour& text) {
+float drawTable(Canvas& c, float x, float y, const TextTable& table, float scale, int highlightRow,
+                const Colour& text) {
     const size_t n = table.header.size();
     std::vector<float> width(n, 0.f);
     for (size_t i = 0; i < n; ++i) width[i] = Canvas::textWidth(table.header[i], scale);

@@ -23,7 +23,7 @@ std::string densityList(const TechniqueRecord& t);
 
 // Draws the table with its top-left corner at (x, y); rows in `highlight`
 // get a light background. Returns the height used.
-float drawTable(Canvas& c, float x, float y, const TextTable& table, int scale, int highlightRow = -1,
+float drawTable(Canvas& c, float x, float y, const TextTable& table, float scale, int highlightRow = -1,
                 const Colour& text = Colour(0.92f, 0.92f, 0.92f, 1.f));
 
 }  // namespace pl::viz

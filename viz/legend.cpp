@@ -5,7 +5,8 @@
 
 namespace pl::viz {
 
-Rect drawLegend(Canvas& c, const Rect& bar, const std::string& title, const std::vector<LegendTick>& ticks, int scale) {
+Rect drawLegend(Canvas& c, const Rect& bar, const std::string& title, const std::vector<LegendTick>& ticks,
+                float scale) {
     const Colour text(0.92f, 0.92f, 0.92f, 1.f);
     const int columns = std::max(1, int(bar.width()));
     for (int i = 0; i < columns; ++i) {

@@ -14,7 +14,8 @@ struct LegendTick {
 
 // Draws the bar in `bar` (left = t 0, right = t 1) with the title on its left
 // and the ticks below it. Returns the rectangle everything covers.
-Rect drawLegend(Canvas& c, const Rect& bar, const std::string& title, const std::vector<LegendTick>& ticks, int scale);
+Rect drawLegend(Canvas& c, const Rect& bar, const std::string& title, const std::vector<LegendTick>& ticks,
+                float scale);
 
 std::vector<LegendTick> weightTicks();                                // 0, 0.25, 0.5, 0.75, 1
 std::vector<LegendTick> decadeTicks(float log10Min, float log10Max);  // 1e-3 .. 1e1

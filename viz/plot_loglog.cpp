@@ -49,7 +49,7 @@ glm::vec2 PlotFrame::at(double x, double y) const {
             float(axes.y1 - (std::log10(y) - yLo) / (yHi - yLo) * axes.height())};
 }
 
-PlotFrame plotFrame(const Rect& area, const LogLogPlot& plot, int s) {
+PlotFrame plotFrame(const Rect& area, const LogLogPlot& plot, float s) {
     const float k = float(s), th = Canvas::textHeight(s);
     Range rx, ry;
     for (const PlotSeries& ser : plot.series)
@@ -65,9 +65,19 @@ PlotFrame plotFrame(const Rect& area, const LogLogPlot& plot, int s) {
     if (plot.floorY > 0) ry.add(plot.floorY);
     rx.finish();
     ry.finish();
-    // Frame: title on top, y label above the axis, x label under the ticks, legend inside on the right.
+    // Frame: title on top, y label above the axis, x label under the ticks, the
+    // legend right of the axes when they keep 55 % of the width, else inside on the right.
     PlotFrame f;
     f.axes = {area.x0 + 62 * k, area.y0 + th * 2 + 16 * k, area.x1 - 16 * k, area.y1 - th * 2 - 22 * k};
+    float lw = 0;
+    for (const PlotSeries& ser : plot.series) lw = std::max(lw, Canvas::textWidth(ser.label, s));
+    if (plot.guide) lw = std::max(lw, Canvas::textWidth(plot.guideLabel, s));
+    if (plot.floorY > 0) lw = std::max(lw, Canvas::textWidth(plot.floorLabel, s));
+    const float outside = lw + 44 * k;
+    if (f.axes.width() - outside >= 0.55f * area.width()) {
+        f.axes.x1 -= outside;
+        f.legendOutside = true;
+    }
     f.xLo = rx.lo;
     f.xHi = rx.hi;
     f.yLo = ry.lo;
@@ -75,7 +85,7 @@ PlotFrame plotFrame(const Rect& area, const LogLogPlot& plot, int s) {
     return f;
 }
 
-void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) {
+void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, float s) {
     const float k = float(s);
     const Colour bg = plot.dark ? Colour(0.10f, 0.10f, 0.11f, 1) : Colour(1, 1, 1, 1);
     const Colour ink = plot.dark ? Colour(0.92f, 0.92f, 0.92f, 1) : Colour(0.08f, 0.08f, 0.08f, 1);
@@ -176,7 +186,9 @@ void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) 
     const size_t rows = plot.series.size() + (guideText.empty() ? 0 : 1) + (floorText.empty() ? 0 : 1);
     if (rows == 0) return;
     const float rowH = th + 6 * k;
-    Rect box{r.x1 - lw - 44 * k, r.y0 + 8 * k, r.x1 - 8 * k, r.y0 + 8 * k + rowH * float(rows) + 6 * k};
+    const float boxX0 = f.legendOutside ? r.x1 + 10 * k : r.x1 - lw - 44 * k;
+    Rect box{boxX0, r.y0 + (f.legendOutside ? 0.f : 8 * k), boxX0 + lw + 36 * k,
+             r.y0 + (f.legendOutside ? 0.f : 8 * k) + rowH * float(rows) + 6 * k};
     c.rect(box, plot.dark ? Colour(0.13f, 0.13f, 0.14f, 0.92f) : Colour(1, 1, 1, 0.92f));
     c.rectOutline(box, 1.f, grid);
     float y = box.y0 + 6 * k;
@@ -200,7 +212,7 @@ void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int s) 
     }
 }
 
-Rgba8Image renderLogLogPlot(const LogLogPlot& plot, int width, int height, int textScale) {
+Rgba8Image renderLogLogPlot(const LogLogPlot& plot, int width, int height, float textScale) {
     Framebuffer fb;
     fb.resize(width, height);
     fb.bind();

@@ -38,16 +38,17 @@ struct LogLogPlot {
 struct PlotFrame {
     Rect axes;
     double xLo = 0, xHi = 1, yLo = 0, yHi = 1;  // log10 of the axis ends
+    bool legendOutside = false;                 // the legend right of the axes (where it fits), never over a curve
     glm::vec2 at(double x, double y) const;     // data -> pixel
 };
-PlotFrame plotFrame(const Rect& area, const LogLogPlot& plot, int textScale = 1);
+PlotFrame plotFrame(const Rect& area, const LogLogPlot& plot, float textScale = 1);
 
 // The i-th curve's colour (a categorical palette that stays readable on both backgrounds).
 Colour seriesColour(int index, bool dark);
 
-void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, int textScale = 1);
+void drawLogLogPlot(Canvas& c, const Rect& area, const LogLogPlot& plot, float textScale = 1);
 
 // Needs a current OpenGL context (HeadlessContext): draws into a framebuffer and reads it back.
-Rgba8Image renderLogLogPlot(const LogLogPlot& plot, int width, int height, int textScale = 1);
+Rgba8Image renderLogLogPlot(const LogLogPlot& plot, int width, int height, float textScale = 1);
 
 }  // namespace pl::viz

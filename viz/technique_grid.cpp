@@ -28,29 +28,33 @@ const Colour kWarn{1.f, 0.42f, 0.35f, 1.f};
 const float kLabelStrip = 22.f;
 }  // namespace
 
-GridLayout gridLayout(int maxLength, int thumbWidth, int thumbHeight, bool legend) {
+GridLayout gridLayout(int maxLength, int thumbWidth, int thumbHeight, bool legend, float textScale) {
     GridLayout l;
+    const float u = textScale / 2.f;  // sizes below are at text scale 2
+    const float th = Canvas::textHeight(textScale);
     l.maxLength = maxLength;
     l.thumbWidth = thumbWidth;
     l.thumbHeight = thumbHeight;
-    l.cellWidth = float(std::max(thumbWidth, 62));
-    l.cellHeight = float(thumbHeight) + kLabelStrip;
-    l.headerWidth = 70.f;
-    l.titleHeight = 30.f;
-    l.headerHeight = l.titleHeight + 26.f;
+    l.textScale = textScale;
+    l.gap = std::round(6.f * u);
+    l.cellWidth = std::max(float(thumbWidth), std::ceil(Canvas::textWidth("10,10", textScale) + 26.f * u));
+    l.cellHeight = float(thumbHeight) + std::ceil(th + 4.f * u);
+    l.headerWidth = std::ceil(Canvas::textWidth("k=10", textScale) + 16.f * u);
+    float y = std::ceil(th + 10.f * u);  // the title
     const int columns = maxLength + 2;
     l.width = int(std::ceil(l.headerWidth + columns * (l.cellWidth + l.gap) + l.gap));
-    float y = l.headerHeight + maxLength * (l.cellHeight + l.gap) + 4.f;
-    l.warning = {8.f, y, float(l.width) - 8.f, y + Canvas::textHeight(2) + 6.f};
-    y = l.warning.y1;
     if (legend) {
-        const float x0 = Canvas::textWidth("mean MIS weight", 2) + 24.f;  // the legend's title goes left of the bar
-        l.legend = {x0, y + 8.f, std::max(x0 + 200.f, std::min(float(l.width) - 30.f, x0 + 350.f)), y + 24.f};
-        y = l.legend.y1 + 4.f + Canvas::textHeight(2) + 6.f;
+        const float x0 = Canvas::textWidth("mean MIS weight", textScale) + 24.f * u;  // its title left of the bar
+        l.legend = {x0, y + 4.f * u, x0 + 300.f * u, y + 18.f * u};
+        y = l.legend.y1 + 4.f * u + th + 6.f * u;
+        l.width = std::max(l.width, int(std::ceil(l.legend.x1 + 30.f * u)));
     }
-    l.height = int(std::ceil(y + 6.f));
-    l.width = std::max(l.width, 560);
-    if (legend) l.width = std::max(l.width, int(std::ceil(l.legend.x1 + 30.f)));
+    l.titleHeight = y;
+    l.headerHeight = y + std::ceil(th + 8.f * u);
+    y = l.headerHeight + maxLength * (l.cellHeight + l.gap) + 4.f * u;
+    l.warning = {8.f * u, y, float(l.width) - 8.f * u, y + th + 6.f * u};
+    l.height = int(std::ceil(l.warning.y1 + 6.f * u));
+    l.width = std::max(l.width, int(560 * u));
     return l;
 }
 
@@ -68,12 +72,13 @@ Rect GridLayout::thumbnail(int k, int s) const {
 
 Rect GridLayout::checkbox(int k, int s) const {
     Rect c = cell(k, s);
-    return {c.x1 - 18.f, c.y1 - 19.f, c.x1 - 2.f, c.y1 - 3.f};
+    const float u = textScale / 2.f, side = std::round(16.f * u);
+    return {c.x1 - side - 2.f * u, c.y1 - side - 3.f * u, c.x1 - 2.f * u, c.y1 - 3.f * u};
 }
 
 Rect GridLayout::rowHeader(int k) const {
     Rect c = cell(k, 0);
-    return {4.f, c.y0, headerWidth, c.y1};
+    return {4.f * textScale / 2.f, c.y0, headerWidth, c.y1};
 }
 
 Rect GridLayout::columnHeader(int s) const {
@@ -109,6 +114,35 @@ void TechniqueGrid::update(const std::vector<TechniqueSnapshot>& thumbs, const T
     textures_ = std::move(next);
 }
 
+namespace {
+int possibleOn(const TechniqueMask& mask, const TechniquePlan& plan, const std::vector<Technique>& list,
+               int* possible) {
+    int on = 0;
+    *possible = 0;
+    for (const Technique& t : list)
+        if (plan.info(t.s, t.t).possible) {
+            ++*possible;
+            on += mask.enabled(t.s, t.t) ? 1 : 0;
+        }
+    return on;
+}
+}  // namespace
+
+TechniqueMask headerToggle(const TechniqueMask& mask, const TechniquePlan& plan, const std::vector<Technique>& list) {
+    int possible = 0;
+    const bool anyOn = possibleOn(mask, plan, list, &possible) > 0;
+    TechniqueMask out = mask;
+    for (const Technique& t : list) out.set(t.s, t.t, !anyOn);
+    return out;
+}
+
+std::string headerToggleText(const TechniqueMask& mask, const TechniquePlan& plan, const std::vector<Technique>& list) {
+    int possible = 0;
+    const int on = possibleOn(mask, plan, list, &possible);
+    return std::to_string(on) + " of " + std::to_string(possible) + " possible on: click switches them " +
+           (on > 0 ? "off" : "on");
+}
+
 std::string uncoveredWarning(const TechniquePlan& plan) {
     std::vector<int> ks = plan.uncoveredLengths();
     if (ks.empty()) return "";
@@ -120,18 +154,19 @@ std::string uncoveredWarning(const TechniquePlan& plan) {
 
 void TechniqueGrid::draw(Canvas& c, const GridLayout& l, const TechniquePlan& plan, Film::TechniqueImage kind,
                          const std::string& title, std::optional<Technique> highlight) const {
+    const float ts = l.textScale, u = ts / 2.f;
     c.rect({0, 0, float(l.width), float(l.height)}, kGridBackground);
-    c.text(8.f, 8.f, title, 2, kText);
+    c.text(8.f * u, 5.f * u, title, ts, kText);
     std::vector<int> uncovered = plan.uncoveredLengths();
     for (int s = 0; s <= l.maxLength + 1; ++s) {
         Rect h = l.columnHeader(s);
         std::string text = "s=" + std::to_string(s);
-        c.text(h.x0 + (h.width() - Canvas::textWidth(text, 2)) * 0.5f, h.y0 + 6.f, text, 2, kText);
+        c.text(h.x0 + (h.width() - Canvas::textWidth(text, ts)) * 0.5f, h.y0 + 4.f * u, text, ts, kText);
     }
     for (int k = 1; k <= l.maxLength; ++k) {
         Rect h = l.rowHeader(k);
         bool bad = std::find(uncovered.begin(), uncovered.end(), k) != uncovered.end();
-        c.text(h.x0 + 4.f, h.y0 + (h.height() - Canvas::textHeight(2)) * 0.5f, "k=" + std::to_string(k), 2,
+        c.text(h.x0 + 4.f * u, h.y0 + (h.height() - Canvas::textHeight(ts)) * 0.5f, "k=" + std::to_string(k), ts,
                bad ? kWarn : kText);
         for (int s = 0; s <= k + 1; ++s) {
             const int t = k + 1 - s;
@@ -142,13 +177,13 @@ void TechniqueGrid::draw(Canvas& c, const GridLayout& l, const TechniquePlan& pl
                 // Impossible for this scene: hatched grey.
                 c.rect(thumb, kImpossibleCell);
                 c.pushClip(thumb);
-                for (float x = thumb.x0 - thumb.height(); x < thumb.x1; x += 10.f)
+                for (float x = thumb.x0 - thumb.height(); x < thumb.x1; x += 10.f * u)
                     c.line({x, thumb.y1}, {x + thumb.height(), thumb.y0}, 3.f, kImpossibleHatch);
                 c.popClip();
             } else if (!info.enabled) {
                 c.rect(thumb, kDisabledCell);
-                c.text(thumb.x0 + (thumb.width() - Canvas::textWidth("off", 2)) * 0.5f,
-                       thumb.y0 + (thumb.height() - Canvas::textHeight(2)) * 0.5f, "off", 2,
+                c.text(thumb.x0 + (thumb.width() - Canvas::textWidth("off", ts)) * 0.5f,
+                       thumb.y0 + (thumb.height() - Canvas::textHeight(ts)) * 0.5f, "off", ts,
                        Colour(0.55f, 0.55f, 0.58f, 1.f));
             } else {
                 auto it = textures_.find({s, t});
@@ -156,25 +191,28 @@ void TechniqueGrid::draw(Canvas& c, const GridLayout& l, const TechniquePlan& pl
                     c.image(it->second->id(), thumb);
                 } else {
                     c.rect(thumb, Colour(0.f, 0.f, 0.f, 1.f));
-                    c.text(thumb.x0 + 4.f, thumb.y0 + 4.f, "...", 2, kText);
+                    c.text(thumb.x0 + 4.f * u, thumb.y0 + 4.f * u, "...", ts, kText);
                 }
             }
             std::string name = std::to_string(s) + "," + std::to_string(t);
-            c.text(cell.x0 + 3.f, cell.y1 - 17.f, name, 2, info.possible ? kText : Colour(0.6f, 0.6f, 0.6f, 1.f));
+            c.text(cell.x0 + 3.f * u, thumb.y1 + 2.f * u, name, ts,
+                   info.possible ? kText : Colour(0.6f, 0.6f, 0.6f, 1.f));
             if (info.possible) {
                 Rect cb = l.checkbox(k, s);
                 c.rect(cb, Colour(0.05f, 0.05f, 0.05f, 1.f));
                 c.rectOutline(cb, 1.5f, kText);
-                if (info.enabled) c.rect({cb.x0 + 4, cb.y0 + 4, cb.x1 - 4, cb.y1 - 4}, Colour(0.35f, 0.85f, 0.4f, 1.f));
+                if (info.enabled)
+                    c.rect({cb.x0 + 4 * u, cb.y0 + 4 * u, cb.x1 - 4 * u, cb.y1 - 4 * u},
+                           Colour(0.35f, 0.85f, 0.4f, 1.f));
             }
             if (highlight && highlight->s == s && highlight->t == t)
                 c.rectOutline(cell, 3.f, Colour(1.f, 0.9f, 0.2f, 1.f));
         }
     }
     std::string warn = uncoveredWarning(plan);
-    if (!warn.empty()) c.text(l.warning.x0, l.warning.y0 + 3.f, warn, 2, kWarn);
+    if (!warn.empty()) c.text(l.warning.x0, l.warning.y0 + 3.f * u, warn, ts, kWarn);
     if (kind == Film::TechniqueImage::Weight && l.legend.width() > 0)
-        drawLegend(c, l.legend, "mean MIS weight", weightTicks(), 2);
+        drawLegend(c, l.legend, "mean MIS weight", weightTicks(), ts);
 }
 
 }  // namespace pl::viz

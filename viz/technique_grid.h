@@ -29,7 +29,8 @@ struct GridLayout {
     int thumbWidth = 0, thumbHeight = 0;
     float cellWidth = 0, cellHeight = 0, gap = 6;
     float headerWidth = 0, headerHeight = 0, titleHeight = 0;
-    Rect warning, legend;
+    float textScale = 2;   // Canvas text scale; every fixed size scales with it (textScale / 2)
+    Rect warning, legend;  // the legend under the title, above the cells (visible without scrolling)
     int width = 0, height = 0;
 
     Rect cell(int k, int s) const;
@@ -38,7 +39,7 @@ struct GridLayout {
     Rect rowHeader(int k) const;
     Rect columnHeader(int s) const;
 };
-GridLayout gridLayout(int maxLength, int thumbWidth, int thumbHeight, bool legend);
+GridLayout gridLayout(int maxLength, int thumbWidth, int thumbHeight, bool legend, float textScale = 2);
 
 struct GridHit {
     enum Kind { None, Cell, Checkbox, Row, Column } kind = None;
@@ -58,6 +59,12 @@ public:
 private:
     std::map<std::pair<int, int>, std::unique_ptr<Texture>> textures_;
 };
+
+// A row / column / diagonal header's click on `list`: every technique off when
+// any possible one is on, else every one on.
+TechniqueMask headerToggle(const TechniqueMask& mask, const TechniquePlan& plan, const std::vector<Technique>& list);
+// What that click does: "2 of 4 possible on: click switches them off".
+std::string headerToggleText(const TechniqueMask& mask, const TechniquePlan& plan, const std::vector<Technique>& list);
 
 // "no enabled technique samples k = 3, 5: their light is missing", or "".
 std::string uncoveredWarning(const TechniquePlan& plan);
