@@ -5,6 +5,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 #include <algorithm>
+#include <cfloat>
 #include <cstdio>
 #include <filesystem>
 #include "gui_app.h"
@@ -100,11 +101,15 @@ void GuiApp::presentationBegin() {
     // Every frame: the step's panels placed for this display, the others hidden.
     const ImVec2 d = ImGui::GetIO().DisplaySize;
     const TourStep& step = tour_.tour.steps[tour_.step];
-    const float line = captionFont()->FontSize;
-    const int lines = 2 + int(std::count(step.caption.begin(), step.caption.end(), '\n')) +
-                      int(step.caption.size() * line * 0.5f / std::max(1.f, d.x - 2 * line)) +
-                      (step.question.empty() ? 0 : 1) + (tour_.revealed && !step.answer.empty() ? 1 : 0);
-    const float band = std::min(d.y * 0.45f, line * 1.25f * float(lines) + line);
+    // The band's height: the caption wrapped at the window's width, the title and the question.
+    ImFont* font = captionFont();
+    const float line = font->FontSize, wrap = d.x - 2.f * ImGui::GetStyle().WindowPadding.x;
+    auto height = [&](const std::string& text) {
+        return text.empty() ? 0.f : font->CalcTextSizeA(font->FontSize, FLT_MAX, wrap, text.c_str()).y;
+    };
+    float text = line + height(step.caption) + height(step.question.empty() ? "" : "Q: " + step.question);
+    if (tour_.revealed) text += height(step.answer.empty() ? "" : "A: " + step.answer);
+    const float band = std::min(d.y * 0.45f, text + line * 0.8f + 2.f * ImGui::GetStyle().WindowPadding.y);
     st_.layout = presentationLayout(resolvedPanels(tour_.tour, tour_.step), resolvedFocus(tour_.tour, tour_.step),
                                     {d.x, d.y}, band);
     applyLayout_ = true;

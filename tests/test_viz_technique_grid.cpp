@@ -114,7 +114,17 @@ TEST_F(GridTest, ThumbnailsAreTheTechniqueImagesDisabledAndImpossibleCellsAreMar
     auto disabled = coloursIn(d.shot, d.layout.thumbnail(2, 1));
     std::array<int, 3> off = {byteOf(kDisabledCell.x), byteOf(kDisabledCell.y), byteOf(kDisabledCell.z)};
     EXPECT_TRUE(disabled.count(off));
-    EXPECT_LE(disabled.size(), 3u);  // background and the text's colour only
+    // Background and the word "off": anti-aliased text blends the two, so every colour
+    // lies between the background and the text's grey (0.55, 0.55, 0.58), no image pixel.
+    const std::array<float, 3> ink = {0.55f * 255.f, 0.55f * 255.f, 0.58f * 255.f};
+    for (const auto& c : disabled) {
+        const float a = (float(c[0]) - float(off[0])) / (ink[0] - float(off[0]));
+        EXPECT_GE(a, -0.02f);
+        EXPECT_LE(a, 1.02f);
+        for (int i = 0; i < 3; ++i)
+            EXPECT_NEAR(float(c[size_t(i)]), float(off[size_t(i)]) + a * (ink[size_t(i)] - float(off[size_t(i)])), 2.f)
+                << c[0] << "," << c[1] << "," << c[2];
+    }
     // ... and its on/off box is empty while an enabled cell's box is ticked (green).
     auto boxColours = [&](int k, int s) { return coloursIn(d.shot, d.layout.checkbox(k, s)); };
     auto hasGreen = [](const std::set<std::array<int, 3>>& cs) {
