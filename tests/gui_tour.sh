@@ -32,9 +32,9 @@ for _ in $(seq 1 300); do [ -s "$tmp/display" ] && break; kill -0 "$xvfb_pid" 2>
 [ -s "$tmp/display" ] || { echo "FAIL: Xvfb did not start: $(cat "$tmp/xvfb.log")"; exit 1; }
 export DISPLAY=":$(head -1 "$tmp/display")"
 
-# Waits (up to 120 s) until FILE is a complete PNG of the window's size.
+# Waits (up to 40 s) until FILE is a complete PNG of the window's size.
 wait_png() {
-    for _ in $(seq 1 1200); do
+    for _ in $(seq 1 400); do
         [ -s "$1" ] && "$CHECK" "$1" "$2" "$3" 16 >/dev/null 2>&1 && return 0
         kill -0 "$gui_pid" 2>/dev/null || return 1
         sleep 0.1
@@ -52,12 +52,25 @@ mkdir -p "$tmp/fwd" "$tmp/back"
 gui_pid=$!
 win=$(window_id)
 [ -n "$win" ] || { echo "FAIL: no PathLab window: $(cat "$tmp/gui.log")"; exit 1; }
-key() { xdotool key --window "$win" "$1"; }
+# Keys through XTEST to the focused window (GLFW ignores synthetic events sent to a window).
+focus() {
+    xdotool windowmove "$1" 0 0
+    for _ in $(seq 1 100); do
+        xdotool windowfocus "$1" 2>/dev/null
+        [ "$(xdotool getwindowfocus 2>/dev/null)" = "$1" ] && return 0
+        sleep 0.1
+    done
+}
+focus "$win"
+key() { xdotool key "$1"; }
 shot() {  # shot DIR N: F12, wait for the PNG, keep it and the step's state as DIR/N.*
-    key F12
-    local name
+    local name got=""
     name=$(printf 'tour-step-%02d' "$2")
-    wait_png "$tmp/fwd/pathlab-output/$name.png" 1280 720 || { bad "step $2: no screenshot"; return; }
+    for _ in 1 2 3; do  # a key the window has not seen yet (mapping, focus) is pressed again
+        key F12
+        wait_png "$tmp/fwd/pathlab-output/$name.png" 1280 720 && { got=1; break; }
+    done
+    [ -n "$got" ] || { bad "step $2: no screenshot"; return; }
     mv "$tmp/fwd/pathlab-output/$name.png" "$1/$2.png"
     mv "$tmp/fwd/pathlab-output/$name.json" "$1/$2.json"
 }
@@ -132,10 +145,11 @@ JSON
 gui_pid=$!
 win=$(window_id)
 if [ -n "$win" ]; then
-    xdotool key --window "$win" 1  # PT
-    xdotool key --window "$win" F12
+    focus "$win"
+    xdotool key 1  # PT
+    xdotool key F12
     wait_png "$tmp/pathlab-output/window.png" 1280 720 || bad "paused: no screenshot"
-    xdotool key --window "$win" ctrl+q
+    xdotool key ctrl+q
 fi
 wait "$gui_pid"
 gui_pid=""
