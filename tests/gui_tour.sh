@@ -62,13 +62,17 @@ focus() {
     done
 }
 focus "$win"
-key() { xdotool key "$1"; }
+# Held for half a second: Dear ImGui 1.86 polls key state once per frame, and a
+# tap shorter than a (software-rendered) frame would go unseen.
+key() { xdotool keydown "$1"; sleep 0.5; xdotool keyup "$1"; }
 shot() {  # shot DIR N: F12, wait for the PNG, keep it and the step's state as DIR/N.*
     local name got=""
     name=$(printf 'tour-step-%02d' "$2")
     for _ in 1 2 3; do  # a key the window has not seen yet (mapping, focus) is pressed again
-        key F12
-        wait_png "$tmp/fwd/pathlab-output/$name.png" 1280 720 && { got=1; break; }
+        xdotool keydown F12  # held until the window has written the PNG
+        wait_png "$tmp/fwd/pathlab-output/$name.png" 1280 720 && got=1
+        xdotool keyup F12
+        [ -n "$got" ] && break
     done
     [ -n "$got" ] || { bad "step $2: no screenshot"; return; }
     mv "$tmp/fwd/pathlab-output/$name.png" "$1/$2.png"
@@ -146,10 +150,11 @@ gui_pid=$!
 win=$(window_id)
 if [ -n "$win" ]; then
     focus "$win"
-    xdotool key 1  # PT
-    xdotool key F12
+    key 1  # PT
+    xdotool keydown F12
     wait_png "$tmp/pathlab-output/window.png" 1280 720 || bad "paused: no screenshot"
-    xdotool key ctrl+q
+    xdotool keyup F12
+    xdotool keydown ctrl+q
 fi
 wait "$gui_pid"
 gui_pid=""
