@@ -55,6 +55,9 @@ if(TARGET pathlab_viz)
   # 1000 random actions: no crash, no deadlock, bounded memory (tests/gui_soak.sh).
   add_test(NAME gui_soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_soak.sh $<TARGET_FILE:pathlab>)
   set_tests_properties(gui_soak PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  # Presentation mode stepped with Page Down / Page Up, layout fitting, a setting changed while paused.
+  add_test(NAME gui_tour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_tour.sh $<TARGET_FILE:pathlab> $<TARGET_FILE:gui_png_check>)
+  set_tests_properties(gui_tour PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
 # The tree is formatted as .clang-format says, and no function in renderer/
 # is longer than 100 lines.

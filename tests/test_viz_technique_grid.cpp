@@ -114,7 +114,17 @@ TEST_F(GridTest, ThumbnailsAreTheTechniqueImagesDisabledAndImpossibleCellsAreMar
     auto disabled = coloursIn(d.shot, d.layout.thumbnail(2, 1));
     std::array<int, 3> off = {byteOf(kDisabledCell.x), byteOf(kDisabledCell.y), byteOf(kDisabledCell.z)};
     EXPECT_TRUE(disabled.count(off));
-    EXPECT_LE(disabled.size(), 3u);  // background and the text's colour only
+    // Background and the word "off": anti-aliased text blends the two, so every colour
+    // lies between the background and the text's grey (0.55, 0.55, 0.58), no image pixel.
+    const std::array<float, 3> ink = {0.55f * 255.f, 0.55f * 255.f, 0.58f * 255.f};
+    for (const auto& c : disabled) {
+        const float a = (float(c[0]) - float(off[0])) / (ink[0] - float(off[0]));
+        EXPECT_GE(a, -0.02f);
+        EXPECT_LE(a, 1.02f);
+        for (int i = 0; i < 3; ++i)
+            EXPECT_NEAR(float(c[size_t(i)]), float(off[size_t(i)]) + a * (ink[size_t(i)] - float(off[size_t(i)])), 2.f)
+                << c[0] << "," << c[1] << "," << c[2];
+    }
     // ... and its on/off box is empty while an enabled cell's box is ticked (green).
     auto boxColours = [&](int k, int s) { return coloursIn(d.shot, d.layout.checkbox(k, s)); };
     auto hasGreen = [](const std::set<std::array<int, 3>>& cs) {
@@ -190,4 +200,21 @@ TEST(GridLayoutTest, HitsFindCellsBoxesAndHeaders) {
     EXPECT_EQ(col.s, 5);
     Rect empty = l.cell(1, 4);  // k = 1 has only s = 0..2
     EXPECT_EQ(gridHit(l, {empty.x0 + 3, empty.y0 + 3}).kind, GridHit::None);
+}
+
+// A header click: off when any possible technique of the row is on, else on
+// (a row with its (0,3) off switches off, not back on).
+TEST(TechniqueGrid, HeaderToggleSwitchesOffWhenAnyIsOn) {
+    const Scene scene = scenes::loadScene("cornell-smallvcm-diffuse", 8, 8);
+    const int K = 3;
+    const std::vector<Technique> row2{{0, 3}, {1, 2}, {2, 1}, {3, 0}};
+    TechniqueMask mask = TechniqueMask::parse("all,-s0t3", K);
+    TechniquePlan plan(scene, K, mask);
+    TechniqueMask off = headerToggle(mask, plan, row2);
+    for (const Technique& t : row2) EXPECT_FALSE(off.enabled(t.s, t.t)) << t.s << "," << t.t;
+    EXPECT_TRUE(off.enabled(1, 1));  // other rows untouched
+    EXPECT_NE(headerToggleText(mask, plan, row2).find("click switches them off"), std::string::npos);
+    TechniqueMask on = headerToggle(off, plan, row2);
+    for (const Technique& t : row2) EXPECT_TRUE(on.enabled(t.s, t.t)) << t.s << "," << t.t;
+    EXPECT_NE(headerToggleText(off, plan, row2).find("0 of"), std::string::npos);
 }
