@@ -144,6 +144,7 @@ std::string GuiApp::applyState(const GuiState& s) {
                       st_.pixel->y >= scene_->camera.height()))
         st_.pixel.reset();
     techniquesField_ = st_.settings.techniques;
+    pathsField_ = st_.settings.paths;
     sceneField_ = st_.scene;
     record_.reset();
     recordSample_ = ~0ull;
@@ -195,6 +196,7 @@ void GuiApp::applySettings(const RenderSettings& s) {
         if (ref) session_->setReference(ref, true);
         st_.settings = s;
         techniquesField_ = s.techniques;
+        pathsField_ = s.paths;
         record_.reset();
         recordSample_ = ~0ull;
     } catch (const std::exception& e) {
@@ -369,6 +371,7 @@ void GuiApp::drawSceneInto(viz::Canvas& c, const viz::Rect& area, int fbHeight, 
     }
     overlay.highlight = hovered_;
     overlay.labels = labels;
+    if (record_) overlay.lobe = lobePicker_.overlay();
     viz::SceneViewOptions opt;
     opt.cutaway = st_.cutaway;
     projected_ = sceneView_.draw(c, area, fbHeight, orbit_, opt, overlay);

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "gui_lobe_picker.h"
 #include "gui_state.h"
 #include "session/render_session.h"
 #include "viz/canvas.h"
@@ -149,7 +150,8 @@ private:
 
     // UI bits
     std::string sceneField_, stateField_ = "pathlab-state.json", exportDir_ = "pathlab-output";
-    std::string techniquesField_, referenceField_;
+    std::string techniquesField_, referenceField_, pathsField_;
+    LobePicker lobePicker_;          // the lobe drawn at a vertex of the inspected sample
     bool placeErrorWindow_ = false;  // a reference was just loaded: make room for its plot
     int thumbnailSize_ = 64;
     int maxLengthField_ = 10;  // the slider's value while it is dragged

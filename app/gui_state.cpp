@@ -1,4 +1,5 @@
 #include "gui_state.h"
+#include "renderer/path_expression.h"
 #include "viz/technique_grid.h"
 #include <fstream>
 #include <map>
@@ -90,6 +91,7 @@ json stateToJson(const GuiState& s) {
                    {"russianRoulette", r.russianRoulette},
                    {"seed", r.seed},
                    {"techniques", r.techniques},
+                   {"paths", r.paths},
                    {"explicitMis", r.explicitMis},
                    {"targetSpp", s.targetSpp},
                    {"targetSeconds", s.targetSeconds},
@@ -148,6 +150,12 @@ void readRender(const Reader& top, GuiState& s) {
         (void)TechniqueMask::parse(s.settings.techniques, s.settings.maxLength);
     } catch (const std::exception& e) {
         r.fail("techniques", e.what());
+    }
+    s.settings.paths = r.string("paths", s.settings.paths);
+    try {
+        if (!s.settings.paths.empty()) (void)PathExpression::parse(s.settings.paths);
+    } catch (const std::exception& e) {
+        r.fail("paths", e.what());
     }
     s.targetSpp = r.number<int>("targetSpp", 0, 0, 1 << 30);
     s.targetSeconds = r.number<double>("targetSeconds", 0, 0, 1e7);

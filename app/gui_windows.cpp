@@ -3,6 +3,7 @@
 #include <imgui_stdlib.h>
 #include <cmath>
 #include "gui_app.h"
+#include "gui_path_field.h"
 #include "gui_shortcuts.h"
 #include "scenes/scene_library.h"
 #include "viz/inspector_table.h"
@@ -180,6 +181,10 @@ void GuiApp::renderControls() {
         }
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("all, none, sN, tN, kN, sNtM, -item (e.g. all,-s0t3)");
+    if (std::string error; pathExpressionField(pathsField_, s, error))
+        changed = true;
+    else if (!error.empty())
+        status(error, true);
     if (changed) applySettings(s);
     if (scene_) {
         std::string warn = viz::uncoveredWarning(uiPlan());
@@ -386,6 +391,7 @@ void GuiApp::sceneWindow() {
             orbit_.target.y, orbit_.target.z, orbit_.yaw, orbit_.pitch, orbit_.distance, orbit_.fovY, recordPixel_.x,
             recordPixel_.y, (unsigned long long)recordSample_, (unsigned long long)recordGeneration_,
             record_ ? st_.step : -2, hovered_ ? hovered_->s : -1, hovered_ ? hovered_->t : -1, int(st_.cutaway), w, h);
+    k += " lobe " + std::to_string(lobePicker_.version());
     if (k != sceneKey_) {
         sceneFb_.resize(w, h);
         sceneFb_.bind();
@@ -642,6 +648,7 @@ void GuiApp::inspectorWindow() {
         return;
     }
     inspectorSteps();
+    lobePicker_.controls(*record_, *scene_);
     const viz::PathReveal rv = viz::revealSteps(*record_, steps_, st_.step);
     ImGui::TextUnformatted("vertices (pdfs in area measure)");
     inspectorTable("vertices", viz::vertexTable(*record_), false, rv);
@@ -733,6 +740,8 @@ void GuiApp::inspectorTable(const char* id, const viz::TextTable& t, bool techni
                 nextHovered_ = record_->techniques[r].st;
                 ImGui::SetTooltip("competing densities p_j:\n%s", viz::densityList(record_->techniques[r]).c_str());
             }
+            if (!techniques && (c == 4 || c == 5) && ImGui::IsItemHovered())
+                ImGui::SetTooltip("%s", viz::densityMeasures(*record_, r).c_str());
         }
     }
     ImGui::EndTable();

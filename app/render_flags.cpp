@@ -1,6 +1,7 @@
 #include "render_flags.h"
 #include <map>
 #include "parse_values.h"
+#include "renderer/path_expression.h"
 
 namespace pl::app {
 
@@ -21,6 +22,8 @@ void addRenderFlags(CLI::App& c, RenderFlags& f) {
         ->capture_default_str();
     c.add_flag("--rr", o.settings.russianRoulette, "Russian roulette (its probability is in every pdf)");
     c.add_flag("--explicit-mis", o.settings.explicitMis, "explicit MIS weights instead of the recursive ones");
+    c.add_option("--paths", o.settings.paths,
+                 "only paths of this light path expression, e.g. 'L S+ D E' (L D G S E . | * + ? ( ), leading !)");
 }
 
 RenderOptions resolveRenderFlags(const RenderFlags& f) {
@@ -37,6 +40,7 @@ RenderOptions resolveRenderFlags(const RenderFlags& f) {
         o.height = e.height;
     }
     (void)TechniqueMask::parse(o.settings.techniques, o.settings.maxLength);  // fail before any work
+    if (!o.settings.paths.empty()) (void)PathExpression::parse(o.settings.paths);
     return o;
 }
 

@@ -106,10 +106,25 @@ json renderStatsJson(const ProgressiveRenderer& r, const Scene& scene) {
 
 json pathRecordJson(const PathRecord& rec) {
     auto vertex = [](const VertexRecord& v) {
-        return json{{"name", v.name},      {"kind", v.kind},      {"p", vec(v.p)},
-                    {"n", vec(v.n)},       {"ns", vec(v.ns)},     {"material", v.material},
-                    {"light", v.light},    {"delta", v.delta},    {"infinite", v.infinite},
-                    {"pdf_fwd", v.pdfFwd}, {"pdf_rev", v.pdfRev}, {"throughput", vec(v.throughput)}};
+        return json{{"name", v.name},
+                    {"kind", v.kind},
+                    {"p", vec(v.p)},
+                    {"n", vec(v.n)},
+                    {"ns", vec(v.ns)},
+                    {"material", v.material},
+                    {"light", v.light},
+                    {"delta", v.delta},
+                    {"infinite", v.infinite},
+                    {"pdf_fwd", v.pdfFwd},
+                    {"pdf_rev", v.pdfRev},
+                    {"throughput", vec(v.throughput)},
+                    {"material_name", v.materialName},
+                    {"light_name", v.lightName}};
+    };
+    auto factors = [](const TechniqueRecord& t) {
+        json out = json::array();
+        for (const FactorRecord& f : t.factors) out.push_back({{"name", f.name}, {"value", vec(f.value)}});
+        return out;
     };
     json j;
     j["pixel"] = {rec.pixelX, rec.pixelY};
@@ -126,6 +141,9 @@ json pathRecordJson(const PathRecord& rec) {
                    {"evaluated", t.evaluated},
                    {"visible", t.visible},
                    {"unweighted", vec(t.unweighted)},
+                   {"factors", factors(t)},
+                   {"path_class", t.pathClass},
+                   {"in_class", t.inClass},
                    {"weight", t.weight},
                    {"weighted", vec(t.weighted)},
                    {"weight_recursive", t.weightRecursive},
@@ -133,7 +151,7 @@ json pathRecordJson(const PathRecord& rec) {
                    {"pdfs", t.pdfs},
                    {"pL", t.pL},
                    {"pE", t.pE},
-                   {"G", t.G},
+                   {"G", t.st.s == 0 || t.st.t == 0 ? json(nullptr) : json(t.G)},  // no connecting segment: no G
                    {"fs_light", vec(t.fsLight)},
                    {"fs_eye", vec(t.fsEye)},
                    {"pixel", {t.pixelX, t.pixelY}}};

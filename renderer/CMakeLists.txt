@@ -1,8 +1,8 @@
 # renderer/: the CPU light-transport library. No OpenGL, no windows.
 add_library(pathlab_renderer STATIC
-  bsdf.cpp camera.cpp film.cpp splat_tiles.cpp
+  bsdf.cpp vertex_lobe.cpp camera.cpp film.cpp splat_tiles.cpp
   light.cpp light_triangle.cpp light_sphere.cpp light_point.cpp light_directional.cpp light_environment.cpp
-  mis.cpp render_settings.cpp bpt.cpp bpt_techniques.cpp path_densities.cpp path_recorder.cpp random_walk.cpp
+  mis.cpp path_class.cpp path_expression.cpp render_settings.cpp bpt.cpp bpt_techniques.cpp path_densities.cpp path_recorder.cpp random_walk.cpp
   progressive_renderer.cpp scene.cpp srgb.cpp technique.cpp zeroed_buffer.cpp)
 target_include_directories(pathlab_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(pathlab_renderer PUBLIC glm::glm embree TBB::tbb)

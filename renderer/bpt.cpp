@@ -17,12 +17,15 @@ BidirectionalIntegrator::BidirectionalIntegrator(const Scene& scene, const Rende
     // The recursive weights know three technique sets: all of BPT, PT's and LT's.
     const bool userAll = TechniqueMask::parse(settings.techniques, settings.maxLength).isAll();
     recursive_ = userAll && !settings.explicitMis;
+    classifier_ = PathClassifier(scene.materials);
+    hasPathFilter_ = !settings.paths.empty();
+    if (hasPathFilter_) pathFilter_ = PathExpression::parse(settings.paths);  // throws std::invalid_argument
 }
 
 void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, ContributionSink& sink, Scratch& sc,
                                      PathRecord* record) const {
     if (!record) return sample(px, py, sampleIndex, sink, sc, static_cast<SampleObserver*>(nullptr));
-    PathRecorder recorder(*record, px, py, sampleIndex);
+    PathRecorder recorder(*record, px, py, sampleIndex, &scene_, &classifier_);
     sample(px, py, sampleIndex, sink, sc, &recorder);
 }
 
@@ -174,6 +177,7 @@ void BidirectionalIntegrator::combine(TechniqueSample& c, Context& ctx) const {
     if (c.haveDensities) wExplicit = explicitWeight(c.densities, c.st.s, mis_, plan_);
     double w = c.wRecursive >= 0.0 && recursive_ ? c.wRecursive : wExplicit;
     if (!c.visible) w = 0.0;
+    if (hasPathFilter_) c.inClass = classifier_.matches(pathFilter_, c.st, ctx.sc.light, ctx.sc.eye);
     Contribution out;
     out.st = c.st;
     out.slot = plan_.slot(c.st.s, c.st.t);
@@ -183,7 +187,7 @@ void BidirectionalIntegrator::combine(TechniqueSample& c, Context& ctx) const {
     out.weight = float(w);
     out.weighted = out.unweighted * float(w);
     out.splat = c.st.t <= 1;
-    if (c.visible && !isBlack(out.unweighted)) ctx.sink.add(out);
+    if (c.visible && c.inClass && !isBlack(out.unweighted)) ctx.sink.add(out);
     if (ctx.observer) ctx.observer->technique(c, out, w, wExplicit);
 }
 

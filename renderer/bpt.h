@@ -19,6 +19,8 @@
 #include <vector>
 #include "contribution.h"
 #include "mis_recursive.h"
+#include "path_class.h"
+#include "path_expression.h"
 #include "path_record.h"
 #include "path_vertex.h"
 #include "random_walk.h"
@@ -47,6 +49,9 @@ public:
     // The recursive weights sum over all techniques of the algorithm (BPT, or
     // PT's and LT's own sets); any other technique list uses the explicit ones.
     bool usesRecursiveMis() const { return recursive_; }
+    // Only paths of this class reach the film (RenderSettings::paths), or null.
+    const PathExpression* pathFilter() const { return hasPathFilter_ ? &pathFilter_ : nullptr; }
+    const PathClassifier& classifier() const { return classifier_; }
 
     // Sample `sampleIndex` of pixel (x, y): one light and one eye subpath and
     // every active technique. `record` (optional) receives every number used.
@@ -71,6 +76,7 @@ private:
     void nextEventEstimation(CounterRng& rng, int t, Context& ctx) const;
     void connectVertices(int s, int t, Context& ctx) const;
     void splatToCamera(int s, float u1, float u2, Context& ctx) const;
+    void splatFactors(TechniqueSample& c, const PathVertex& y, const Light* L0, float weOverLens) const;
     // The combination: the MIS weight, the film, the observer.
     void combine(TechniqueSample& c, Context& ctx) const;
 
@@ -92,6 +98,9 @@ private:
     MisConfig mis_;
     RecursiveMis recursiveMis_;
     bool recursive_ = true;
+    PathClassifier classifier_;
+    PathExpression pathFilter_;
+    bool hasPathFilter_ = false;
 };
 
 }  // namespace pl

@@ -36,6 +36,10 @@ void BidirectionalIntegrator::weighEyeHit(TechniqueSample& c, const PathVertex& 
                                           double pL1, const Vec3& from, Context& ctx) const {
     const int k = c.st.t - 1;
     const double pDirect = double(pick) * q.directPdfA, pEmit = double(pick) * q.emissionPdfW;
+    if (ctx.observer) {  // f/p = Le beta(z_{t-1})
+        c.factor(FactorKind::Le, q.radiance);
+        c.factor(FactorKind::EyeThroughput, z.beta);
+    }
     if (k >= 2) c.wRecursive = recursiveMis_.eyeHitsLight(pDirect, pEmit, z);
     if (ctx.needDensities || k < 2) {
         fillEyeHitDensities(c.densities, k, double(pick) * q.emissionPosPdf, pL1, pDirect, ctx);
@@ -95,6 +99,11 @@ void BidirectionalIntegrator::lightHitsLens(int s, const WalkRay& ray, float tMa
     c.px = int(raster.x);
     c.py = int(raster.y);
     c.unweighted = ray.beta * (camera_.importance(cosLens) / float(lightPaths()));  // f/p = beta We / N_L
+    if (ctx.observer) {
+        c.factor(FactorKind::LightThroughput, ray.beta);
+        c.factor(FactorKind::We, Rgb(camera_.importance(cosLens)));
+        c.factor(FactorKind::InvLightPaths, Rgb(1.f / float(lightPaths())));
+    }
     const float g = prev.infinite ? 1.f : toArea(1.f, z.p, prev);
     if (k >= 2) {  // the lens vertex continues the light subpath's recursion
         recursiveMis_.extend(z, prev, g, ray.revW, 1.0);
@@ -173,6 +182,14 @@ void BidirectionalIntegrator::nextEventEstimation(CounterRng& rng, int t, Contex
     c.sampledLight = SampledLight{is.position, is.normal, li, !finiteL, float(pDirect0), float(pE0), is.radiance};
     c.fsEye = ez.f;
     c.G = finiteL ? ez.cosGen * is.cosAtLight / dist2 : ez.cosGen;
+    if (ctx.observer) {  // f/p = Le G fs(z) beta(z) / (P_pick p_A(y0)), p_A = p_direct,w cos_y / d^2
+        c.factor(FactorKind::Le, is.radiance);
+        c.factor(FactorKind::G, Rgb(c.G));
+        c.factor(FactorKind::FsEye, ez.f);
+        c.factor(FactorKind::EyeThroughput, z.beta);
+        c.factor(FactorKind::InvPick, Rgb(1.f / pick));
+        c.factor(FactorKind::InvPdfLight, Rgb(1.f / (finiteL ? is.directPdfW * is.cosAtLight / dist2 : is.directPdfW)));
+    }
     combine(c, ctx);
 }
 
@@ -220,6 +237,13 @@ void BidirectionalIntegrator::connectVertices(int s, int t, Context& ctx) const 
     c.G = G;
     c.fsLight = ey.f;
     c.fsEye = ez.f;
+    if (ctx.observer) {
+        c.factor(FactorKind::LightThroughput, y.beta);
+        c.factor(FactorKind::FsLight, ey.f);
+        c.factor(FactorKind::G, Rgb(G));
+        c.factor(FactorKind::FsEye, ez.f);
+        c.factor(FactorKind::EyeThroughput, z.beta);
+    }
     combine(c, ctx);
 }
 
@@ -263,6 +287,7 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
         c.unweighted = y.beta * L0->emission * (cosY * pdfDirW / dist2 * invNL);
         pEy = L0->isDelta() ? 0.0 : double(pdfDirW) * cosY / dist2;
         if (lens) pLz = double(emissionPdfTowards(*L0, scene_.bounds(), cosY)) * cosCam / (y.infinite ? 1.f : dist2);
+        c.G = cosY * cosCam / dist2;
     } else {
         BsdfEval ey = y.bsdf.evaluate(dirToCam);
         if (isBlack(ey.f)) return;
@@ -276,6 +301,7 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
         c.fsLight = ey.f;
         c.G = ey.cosGen * cosCam / dist2;
     }
+    if (ctx.observer) splatFactors(c, y, L0, pdfDirW / cosCam);
     if (y.infinite)
         c.visible = !scene_.occluded(z0, -dirToCam, 0.f, kInf);
     else
@@ -300,6 +326,20 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
     c.from = y.p;
     c.to = z0;
     combine(c, ctx);
+}
+
+// The factors of a t = 1 splat: f/p = beta(y) [Le or fs(y)] G We / (p_A(z0) N_L),
+// where We / p_A(z0) = p_w / cos_z0 (camera.h).
+void BidirectionalIntegrator::splatFactors(TechniqueSample& c, const PathVertex& y, const Light* L0,
+                                           float weOverLens) const {
+    c.factor(FactorKind::LightThroughput, y.beta);
+    if (L0)
+        c.factor(FactorKind::Le, L0->emission);
+    else
+        c.factor(FactorKind::FsLight, c.fsLight);
+    c.factor(FactorKind::G, Rgb(c.G));
+    c.factor(FactorKind::WeOverLens, Rgb(weOverLens));
+    c.factor(FactorKind::InvLightPaths, Rgb(float(1.0 / lightPaths())));
 }
 
 }  // namespace pl

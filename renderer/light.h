@@ -8,6 +8,7 @@
 // position density is a direction density, and emission starts on a disk of
 // the scene's bounding-sphere radius (pbrt, SmallVCM).
 #pragma once
+#include <string>
 #include "vecmath.h"
 
 namespace pl {
@@ -20,6 +21,7 @@ struct BoundingSphere {
 };
 
 struct Light {
+    std::string name;  // for tables: the emitting mesh's or material's name, or the file's light name
     LightType type = LightType::Point;
     Rgb emission{0.f};  // radiance Le (area, environment), intensity I (point),
                         // irradiance E on a perpendicular surface (directional)

@@ -14,11 +14,19 @@ namespace pl {
 struct VertexRecord {
     std::string name;  // "y0", "z2", ...
     Vec3 p{0.f}, n{0.f}, ns{0.f};
+    Vec2 uv{0.f};  // texture coordinates (the diffuse albedo of a textured material)
     int material = -1, light = -1;
     bool delta = false, infinite = false;
-    std::string kind;               // "light", "camera", "surface"
-    double pdfFwd = 0, pdfRev = 0;  // area measure (solid angle for a vertex at infinity)
+    std::string kind;                     // "light", "camera", "surface"
+    std::string materialName, lightName;  // the scene's names of material and light ("" when none)
+    double pdfFwd = 0, pdfRev = 0;        // area measure (solid angle for a vertex at infinity)
     Rgb throughput{0.f};
+};
+
+// One factor of f/p, named (technique_sample.h, FactorKind).
+struct FactorRecord {
+    std::string name;
+    Rgb value{0.f};
 };
 
 struct TechniqueRecord {
@@ -29,10 +37,13 @@ struct TechniqueRecord {
     bool hasSegment = false;
     VertexRecord sampledLight;  // s = 1: the light vertex sampled for z_{t-1}
     bool hasSampledLight = false;
-    double G = 0;                  // geometry term of the connecting segment (without V)
-    Rgb fsLight{0.f}, fsEye{0.f};  // BSDF values at the connection's ends
-    Rgb unweighted{0.f};           // f / p
-    double weight = 0;             // the MIS weight the render used
+    double G = 0;                       // geometry term of the connecting segment (without V)
+    Rgb fsLight{0.f}, fsEye{0.f};       // BSDF values at the connection's ends
+    Rgb unweighted{0.f};                // f / p
+    std::vector<FactorRecord> factors;  // their product is f / p
+    std::string pathClass;              // Heckbert's letters of x0 .. xk, e.g. "LDSE" (path_class.h)
+    bool inClass = true;                // matched the render's path expression (or there is none)
+    double weight = 0;                  // the MIS weight the render used
     double weightRecursive = 0, weightExplicit = 0;
     std::vector<double> pdfs;      // p_j, j = 0..k+1, of all techniques (0 = cannot produce)
     std::vector<double> pL, pE;    // the full path's per-vertex densities x0..xk

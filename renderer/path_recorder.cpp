@@ -8,6 +8,7 @@ VertexRecord vertexRecord(const PathVertex& v, char side, int index) {
     r.p = v.p;
     r.n = v.n;
     r.ns = v.ns;
+    r.uv = v.uv;
     r.material = v.material;
     r.light = v.light;
     r.delta = v.delta;
@@ -34,7 +35,9 @@ VertexRecord sampledLightRecord(const SampledLight& l) {
 }
 }  // namespace
 
-PathRecorder::PathRecorder(PathRecord& record, int px, int py, uint64_t sampleIndex) : record_(record) {
+PathRecorder::PathRecorder(PathRecord& record, int px, int py, uint64_t sampleIndex, const Scene* scene,
+                           const PathClassifier* classifier)
+    : record_(record), scene_(scene), classifier_(classifier) {
     record_ = PathRecord{};
     record_.pixelX = px;
     record_.pixelY = py;
@@ -56,6 +59,9 @@ void PathRecorder::technique(const TechniqueSample& c, const Contribution& added
     r.evaluated = true;
     r.visible = c.visible;
     r.unweighted = c.unweighted;
+    for (int i = 0; i < c.factorCount; ++i)
+        r.factors.push_back({factorName(c.factors[i].kind, c.st), c.factors[i].value});
+    r.inClass = c.inClass;
     r.weight = weight;
     r.weightRecursive = c.wRecursive;
     r.weightExplicit = weightExplicit;
@@ -68,12 +74,44 @@ void PathRecorder::technique(const TechniqueSample& c, const Contribution& added
         r.pE = c.densities.pE;
         r.densities = c.densities;
     }
-    if (c.st.t >= 2 && c.visible) record_.pixelSum += added.weighted;
+    if (c.st.t >= 2 && c.visible && c.inClass) record_.pixelSum += added.weighted;
 }
 
 void PathRecorder::subpaths(const std::vector<PathVertex>& light, const std::vector<PathVertex>& eye) {
     for (size_t i = 0; i < light.size(); ++i) record_.light.push_back(vertexRecord(light[i], 'y', int(i)));
     for (size_t i = 0; i < eye.size(); ++i) record_.eye.push_back(vertexRecord(eye[i], 'z', int(i)));
+    for (VertexRecord& v : record_.light) name(v);
+    for (VertexRecord& v : record_.eye) name(v);
+    for (TechniqueRecord& t : record_.techniques) {
+        if (t.hasSampledLight) name(t.sampledLight);
+        if (classifier_) t.pathClass = classifier_->letters(t.st, light, eye);
+    }
+}
+
+void PathRecorder::name(VertexRecord& v) const {
+    if (!scene_) return;
+    if (v.material >= 0 && size_t(v.material) < scene_->materials.size())
+        v.materialName = scene_->materials[size_t(v.material)].name;
+    if (v.light >= 0 && size_t(v.light) < scene_->lights.size()) v.lightName = scene_->lights[size_t(v.light)].name;
+}
+
+std::string factorName(FactorKind kind, const Technique& st) {
+    const std::string y = "y" + std::to_string(st.s - 1), z = "z" + std::to_string(st.t - 1);
+    switch (kind) {
+    case FactorKind::LightThroughput:
+        return st.t == 0 ? "beta(y" + std::to_string(st.s - 2) + "->lens)" : "beta(" + y + ")";
+    case FactorKind::EyeThroughput: return "beta(" + z + ")";
+    case FactorKind::FsLight: return "fs(" + y + ")";
+    case FactorKind::FsEye: return "fs(" + z + ")";
+    case FactorKind::Le: return "Le";
+    case FactorKind::We: return "We";
+    case FactorKind::WeOverLens: return "We/p(z0)";
+    case FactorKind::G: return "G(" + (st.s == 1 ? std::string("y0") : y) + "," + z + ")";
+    case FactorKind::InvPick: return "1/P_pick";
+    case FactorKind::InvPdfLight: return "1/p_A(y0)";
+    case FactorKind::InvLightPaths: return "1/N_L";
+    }
+    return "?";
 }
 
 }  // namespace pl

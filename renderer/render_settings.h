@@ -22,6 +22,7 @@ struct RenderSettings {
     uint64_t seed = 1;
     std::string techniques = "all";  // TechniqueMask::parse syntax, intersected with the algorithm's set
     bool explicitMis = false;        // use the explicit weights even when the recursive ones apply
+    std::string paths;               // light path expression (path_expression.h): only these paths; empty: all
 };
 
 // The techniques the algorithm uses, intersected with the user's list.

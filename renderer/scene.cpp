@@ -176,6 +176,7 @@ void Scene::commit() {
     Vec3 lo(INFINITY), hi(-INFINITY);
     addMeshLights(lo, hi);
     addSphereLights(lo, hi);
+    nameLights();
     for (const Light& l : lights)
         if (l.type == LightType::Point) {
             lo = glm::min(lo, l.position);
@@ -192,6 +193,27 @@ void Scene::commit() {
     buildLightSelection();
     buildBvh();
     if (camera.width() <= 0 || camera.height() <= 0) throw std::runtime_error("the camera has no image size");
+}
+
+void Scene::nameLights() {
+    for (Light& l : lights) {
+        if (!l.name.empty()) continue;
+        const bool mesh = l.type == LightType::Triangle && l.meshId >= 0 && size_t(l.meshId) < meshes.size();
+        const bool sphere = l.type == LightType::Sphere && l.primId >= 0 && size_t(l.primId) < spheres.size();
+        const std::string& own = mesh     ? meshes[size_t(l.meshId)].name
+                                 : sphere ? spheres[size_t(l.primId)].name
+                                          : l.name;
+        const int m = mesh ? meshes[size_t(l.meshId)].material : sphere ? spheres[size_t(l.primId)].material : -1;
+        if (!own.empty())
+            l.name = own;
+        else if (m >= 0 && size_t(m) < materials.size())
+            l.name = materials[size_t(m)].name;
+        else
+            l.name = l.type == LightType::Point         ? "point light"
+                     : l.type == LightType::Directional ? "directional light"
+                     : l.type == LightType::Environment ? "environment"
+                                                        : "area light";
+    }
 }
 
 void Scene::addMeshLights(Vec3& lo, Vec3& hi) {

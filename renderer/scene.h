@@ -19,6 +19,7 @@ struct Texture {
 };
 
 struct Mesh {
+    std::string name;  // for tables; area lights made from it take it
     std::vector<Vec3> positions;
     std::vector<Vec3> normals;  // optional shading normals, per vertex
     std::vector<Vec2> uvs;      // optional
@@ -28,6 +29,7 @@ struct Mesh {
 };
 
 struct Sphere {
+    std::string name;
     Vec3 center{0.f};
     float radius = 1.f;
     int material = 0;
@@ -95,6 +97,7 @@ public:
 
 private:
     void addMeshLights(Vec3& lo, Vec3& hi);
+    void nameLights();  // area lights after their geometry (or material), others after their type
     void addSphereLights(Vec3& lo, Vec3& hi);
     void buildLightSelection();
     void buildBvh();

@@ -19,6 +19,26 @@ struct SampledLight {
     Rgb radiance{0.f};
 };
 
+// One factor of f/p as the technique computed it (docs/notation.md, "Subpaths
+// and techniques"): f/p is the product of a technique's factors.
+enum class FactorKind : unsigned char {
+    LightThroughput,  // beta(y_{s-1}): the light subpath's f/p, light selection included
+    EyeThroughput,    // beta(z_{t-1})
+    FsLight,          // fs at y_{s-1}, towards z_{t-1}
+    FsEye,            // fs at z_{t-1}, towards y_{s-1}
+    Le,               // the light's emitted radiance (intensity, irradiance for delta lights)
+    We,               // the camera's importance (t = 0)
+    WeOverLens,       // We / p_A(z0) of the lens point the splat chose (t = 1)
+    G,                // geometry term of the connecting segment
+    InvPick,          // 1 / P_pick, light selection (s = 1)
+    InvPdfLight,      // 1 / p_A(y0) of the sampled light point (s = 1)
+    InvLightPaths,    // 1 / N_L (t <= 1: splats share N_L light subpaths)
+};
+struct Factor {
+    FactorKind kind;
+    Rgb value;
+};
+
 struct TechniqueSample {
     Technique st;
     int px = -1, py = -1;      // pixel (t <= 1: where the splat lands)
@@ -27,12 +47,19 @@ struct TechniqueSample {
     PathDensities densities;   // pL / pE of every vertex (explicit weights, inspector)
     bool haveDensities = false;
     bool visible = true;  // the connecting segment is unoccluded
+    bool inClass = true;  // the path matches the render's path expression (or there is none)
     // The connecting segment y_{s-1} -> z_{t-1} (s = 0: the eye ray that hit the light).
     Vec3 from{0.f}, to{0.f};
     bool hasSegment = true;
     float G = 0.f;                             // geometry term of the connecting segment (without V)
     Rgb fsLight{0.f}, fsEye{0.f};              // BSDF values at the connection's ends
     std::optional<SampledLight> sampledLight;  // s = 1
+    // The factors of `unweighted`, filled only when an observer watches
+    // (uninitialised otherwise: no cost for the render).
+    static constexpr int kMaxFactors = 6;
+    Factor factors[kMaxFactors];
+    int factorCount = 0;
+    void factor(FactorKind kind, const Rgb& value) { factors[factorCount++] = {kind, value}; }
 };
 
 }  // namespace pl

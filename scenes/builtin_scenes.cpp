@@ -53,7 +53,9 @@ Scene cornellSmallVcm(bool glossyFloor, bool largeMirrorSphere) {
                   {lb[4], lb[5], lb[6]},
                   {lb[6], lb[7], lb[4]}},  // front
                  white);
+    sc.meshes.back().name = "light box sides";
     addTriangles(sc, {{lb[0], lb[5], lb[4]}, {lb[5], lb[0], lb[1]}}, emitter, Rgb(25.03329895614464f));
+    sc.meshes.back().name = "light box";
     return sc;
 }
 

@@ -53,6 +53,7 @@ ClassroomScene cornell() {
     quadFacing(tallBlock, P(314, 0, 456), P(314, 330, 456), P(265, 330, 296), P(265, 0, 296), tc0, true);
     quadFacing(tallBlock, P(265, 0, 296), P(265, 330, 296), P(423, 330, 247), P(423, 0, 247), tc0, true);
     Mesh light = mesh(emitter, Rgb(17.f, 12.f, 4.f));
+    light.name = "ceiling light";
     quad(light, P(343.f, 548.7f, 227.f), P(343.f, 548.7f, 332.f), P(213.f, 548.7f, 332.f), P(213.f, 548.7f, 227.f),
          Vec3(0, -1, 0));
     for (Mesh* m : {&floor, &ceiling, &back, &right, &left, &shortBlock, &tallBlock, &light})
@@ -159,7 +160,10 @@ ClassroomScene veachMis() {
     }
     const float xs[4] = {-3.75f, -1.25f, 1.25f, 3.75f}, rs[4] = {0.03333f, 0.1f, 0.3f, 0.9f},
                 le[4] = {901.803f, 100.f, 11.1111f, 1.23457f};
-    for (int i = 0; i < 4; ++i) sc.spheres.push_back(sphere(Vec3(xs[i], 0.f, 0.f), rs[i], emitter, Rgb(le[i])));
+    for (int i = 0; i < 4; ++i) {
+        sc.spheres.push_back(sphere(Vec3(xs[i], 0.f, 0.f), rs[i], emitter, Rgb(le[i])));
+        sc.spheres.back().name = "sphere light " + std::to_string(i + 1);
+    }
     const double fovX = 2.0 * std::atan(std::tan(14.0 * kPiD / 180.0) * 768.0 / 512.0) * 180.0 / kPiD;
     return finish("veach-mis.gltf", std::move(sc), lookAt(Vec3(0, 2, 15), Vec3(0, -2, 2.5f), float(fovX), 768, 512));
 }
@@ -198,6 +202,7 @@ ClassroomScene veachBidir() {
     const float r = 0.06f;
     sc.spheres.push_back(
         sphere(lamp + Vec3(0.f, 0.45f, 0.f), r, emitter, Rgb(float(100.0 / (4.0 * kPiD * kPiD * r * r)))));
+    sc.spheres.back().name = "lamp bulb";
     return finish("veach-bidir.gltf", std::move(sc),
                   lookAt(Vec3(1.8f, 1.6f, 2.7f), Vec3(-0.6f, 0.7f, -1.2f), 70.f, 512, 384));
 }
@@ -226,6 +231,7 @@ ClassroomScene caustic() {
     const Frame f(toSphere);
     const float h = 0.125f;
     Mesh light = mesh(emitter, Rgb(300.f));
+    light.name = "small area light";
     quad(light, lc - h * f.s - h * f.t, lc + h * f.s - h * f.t, lc + h * f.s + h * f.t, lc - h * f.s + h * f.t,
          toSphere);
     sc.meshes.push_back(std::move(light));
@@ -260,6 +266,7 @@ ClassroomScene glassSphereBlack() {
     Mesh back = mesh(wall);
     quad(back, Vec3(-4, 0, -3), Vec3(4, 0, -3), Vec3(4, 4, -3), Vec3(-4, 4, -3), Vec3(0, 0, 1));
     Mesh light = mesh(emitter, Rgb(40.f));
+    light.name = "area light";
     quad(light, Vec3(-0.5f, 3.5f, -0.5f), Vec3(0.5f, 3.5f, -0.5f), Vec3(0.5f, 3.5f, 0.5f), Vec3(-0.5f, 3.5f, 0.5f),
          Vec3(0, -1, 0));
     for (Mesh* m : {&floor, &back, &light}) sc.meshes.push_back(std::move(*m));

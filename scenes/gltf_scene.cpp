@@ -126,6 +126,7 @@ struct Builder {
             if (!(sx > 0.0) || std::abs(sy - sx) > 1e-5 * sx || std::abs(sz - sx) > 1e-5 * sx)
                 throw GltfError(what + ": an analytic sphere needs a uniform, non-zero scale");
             Sphere sp;
+            sp.name = n.name.empty() ? gm.name : n.name;
             sp.center = Vec3(world * glm::dvec4(glm::dvec3(c), 1.0));
             sp.radius = float(r * sx);
             sp.inward = extraBool(s, "inward", what).value_or(false);
@@ -140,6 +141,7 @@ struct Builder {
             const tinygltf::Primitive& p = gm.primitives[pi];
             const std::string pw = meshWhat + " primitive " + std::to_string(pi);
             Mesh m;
+            m.name = n.name.empty() ? gm.name : n.name;
             PrimitiveResult r = convertPrimitive(model, p, world, pw, m);
             if (!r.triangles) {
                 warnings.push_back(pw + ": mode " + std::to_string(p.mode) +
@@ -180,6 +182,7 @@ struct Builder {
         const Rgb e = Rgb(color * (gl.intensity / kLumensPerWatt));
         if (gl.range > 0.0) warnings.push_back(lw + ": range ignored (intensity falls off as 1/d^2)");
         Light l;
+        l.name = gl.name;
         l.emission = e;
         if (gl.type == "point" || gl.type == "spot") {
             if (gl.type == "spot")

@@ -238,7 +238,7 @@ void writeGltf(const Scene& sc, const std::string& path, const std::optional<Cam
         gm.primitives.push_back(p);
         w.m.meshes.push_back(gm);
         tinygltf::Node n;
-        n.name = gm.name;
+        n.name = me.name.empty() ? gm.name : me.name;
         n.mesh = int(w.m.meshes.size()) - 1;
         w.node(n);
     }
@@ -249,7 +249,8 @@ void writeGltf(const Scene& sc, const std::string& path, const std::optional<Cam
         auto key = std::make_pair(mat, s.inward);
         if (!sphereMesh.count(key)) sphereMesh[key] = w.unitSphere(mat, s.inward);
         tinygltf::Node n;
-        n.name = "sphere " + std::to_string(si) + " (" + sc.materials[size_t(s.material)].name + ")";
+        n.name = s.name.empty() ? "sphere " + std::to_string(si) + " (" + sc.materials[size_t(s.material)].name + ")"
+                                : s.name;
         n.mesh = sphereMesh[key];
         // Centre and radius in the matrix (exact: r x 1 and c + 0).
         const double r = s.radius;

@@ -26,6 +26,8 @@ expect 2 "unknown image format" -- render --scene furnace --spp 1 --out "$tmp/x.
 expect 2 "albedo" -- render --scene "furnace:albedo=2" --spp 1
 expect 2 "unknown parameter" -- render --scene "furnace:colour=2" --spp 1
 expect 2 "outside" -- inspect --scene furnace --pixel 999,0
+expect 2 "path expression \"L S+ (D E\": '(' is never closed at position 6" -- render --scene furnace --spp 1 --paths "L S+ (D E"
+expect 2 "unknown symbol 'X'" -- inspect --scene furnace --pixel 1,1 --paths "L X E"
 expect 2 "pixel" -- inspect --scene furnace --pixel abc
 # glTF files: each error names the file, on one line.
 corpus="$(cd "$(dirname "$0")" && pwd)/gltf_corpus"

@@ -6,10 +6,14 @@ namespace pl::viz {
 
 TextTable vertexTable(const PathRecord& rec) {
     TextTable t;
-    t.header = {"vertex", "kind", "position", "normal", "pdfFwd (area)", "pdfRev (area)", "throughput", "mat/light"};
+    t.header = {"vertex",        "kind",          "position",   "normal",
+                "pdfFwd (area)", "pdfRev (area)", "throughput", "material / light"};
     auto add = [&](const VertexRecord& v) {
-        std::string ml = v.material >= 0 ? "m" + std::to_string(v.material) : "";
-        if (v.light >= 0) ml += (ml.empty() ? "L" : " L") + std::to_string(v.light);
+        auto named = [](const std::string& name, const char* prefix, int index) {
+            return name.empty() ? prefix + std::to_string(index) : name;
+        };
+        std::string ml = v.material >= 0 ? named(v.materialName, "material ", v.material) : "";
+        if (v.light >= 0) ml += (ml.empty() ? "" : ", ") + named(v.lightName, "light ", v.light);
         if (v.delta) ml += " delta";
         if (v.infinite) ml += " inf";
         t.rows.push_back({v.name, v.kind, formatVec(v.p), formatVec(v.n), formatNumber(v.pdfFwd),
@@ -29,13 +33,42 @@ std::string densityList(const TechniqueRecord& t) {
     return out;
 }
 
+std::string densityMeasures(const PathRecord& rec, size_t row) {
+    const bool light = row < rec.light.size();
+    const std::vector<VertexRecord>& path = light ? rec.light : rec.eye;
+    const size_t i = light ? row : row - rec.light.size();
+    if (i >= path.size()) return "";
+    const VertexRecord& v = path[i];
+    auto measure = [&](const char* what, double pA, const VertexRecord* from) {
+        std::string out = std::string(what) + " = " + formatNumber(pA) + " (area)";
+        if (!from || v.infinite) return out + (v.infinite ? " (solid angle: a vertex at infinity)" : "");
+        const Vec3 d = v.p - from->p;
+        const double d2 = glm::dot(d, d), cosV = std::abs(glm::dot(v.n, glm::normalize(d)));
+        if (!(cosV > 0.0)) return out;
+        return out + " = p_w |cos| / d^2 with p_w = " + formatNumber(pA * d2 / cosV) + " (solid angle, from " +
+               from->name + "), |cos| = " + formatNumber(cosV) + ", d^2 = " + formatNumber(d2);
+    };
+    return measure("pdfFwd", v.pdfFwd, i > 0 ? &path[i - 1] : nullptr) + "\n" +
+           measure("pdfRev", v.pdfRev, i + 1 < path.size() ? &path[i + 1] : nullptr);
+}
+
+std::string factorList(const TechniqueRecord& t) {
+    std::string out;
+    for (const FactorRecord& f : t.factors) {
+        if (!out.empty()) out += " x ";
+        const bool grey = f.value.x == f.value.y && f.value.y == f.value.z;
+        out += f.name + "=" + (grey ? formatNumber(f.value.x) : formatRgb(f.value));
+    }
+    return out;
+}
+
 TextTable techniqueTable(const PathRecord& rec) {
     TextTable t;
-    t.header = {"(s,t)", "k", "ray", "G", "fs light", "fs eye", "f/p", "w", "w recursive", "w explicit", "pixel"};
+    t.header = {"(s,t)", "k", "path", "ray", "f/p", "= factors", "w", "w recursive", "w explicit", "pixel"};
     for (const TechniqueRecord& r : rec.techniques) {
         std::string ray = !r.evaluated ? "skipped" : r.hasSegment ? (r.visible ? "visible" : "blocked") : "hit";
         t.rows.push_back({"(" + std::to_string(r.st.s) + "," + std::to_string(r.st.t) + ")", std::to_string(r.st.k()),
-                          ray, formatNumber(r.G), formatRgb(r.fsLight), formatRgb(r.fsEye), formatRgb(r.unweighted),
+                          r.pathClass + (r.inClass ? "" : " (filtered)"), ray, formatRgb(r.unweighted), factorList(r),
                           formatNumber(r.weight), r.weightRecursive < 0 ? "-" : formatNumber(r.weightRecursive),
                           r.weightExplicit < 0 ? "-" : formatNumber(r.weightExplicit),
                           std::to_string(r.pixelX) + "," + std::to_string(r.pixelY)});

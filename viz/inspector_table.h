@@ -20,6 +20,12 @@ TextTable vertexTable(const PathRecord& rec);
 TextTable techniqueTable(const PathRecord& rec);
 // The competing techniques' densities p_j (j = 0..k+1) of technique row `index`.
 std::string densityList(const TechniqueRecord& t);
+// Vertex row `row` (light vertices, then eye vertices): pdfFwd and pdfRev in
+// both measures, p_A = p_w |cos| / d^2 with the cosine at the vertex and the
+// distance to the vertex it was (or would be) sampled from.
+std::string densityMeasures(const PathRecord& rec, size_t row);
+// "beta(y1)=0.5 x fs(y1)=(..) x G(y1,z2)=0.3 x ...": the factors whose product is f/p.
+std::string factorList(const TechniqueRecord& t);
 
 // Draws the table with its top-left corner at (x, y); rows in `highlight`
 // get a light background. Returns the height used.

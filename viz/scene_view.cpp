@@ -142,6 +142,7 @@ ProjectedPath SceneView::draw(Canvas& canvas, const Rect& area, int fbHeight, co
         }
     }
 
+    if (overlay.lobe) drawLobe(canvas, vp, area, *overlay.lobe);
     const PathRecord* rec = overlay.record;
     if (!rec) {
         canvas.popClip();

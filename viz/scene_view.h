@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 #include "canvas.h"
+#include "lobe_view.h"
 #include "orbit_camera.h"
 #include "path_steps.h"
 #include "scene_geometry.h"
@@ -31,6 +32,7 @@ struct PathOverlay {
     const PathReveal* reveal = nullptr;  // null: everything
     std::optional<Technique> highlight;  // hovered grid cell or table row
     bool labels = true;
+    const LobeOverlay* lobe = nullptr;  // the lobe at a selected vertex (lobe_view.h)
 };
 
 // Where the overlay went on screen (hit tests; tests compare it with the record).
