@@ -32,10 +32,16 @@ int inspectCommand(const RenderOptions& o, int px, int py, uint64_t sample, bool
     }
     std::printf("pixel %d,%d sample %llu: light subpath %zu vertices, eye subpath %zu vertices\n", px, py,
                 (unsigned long long)sample, rec.light.size(), rec.eye.size());
-    for (auto& t : rec.techniques)
-        std::printf("  %-16s %s w=%.6f f/p=(%.4g %.4g %.4g) -> pixel %d,%d\n", techniqueName(t.st).c_str(),
-                    t.visible ? "visible " : "occluded", t.weight, t.unweighted.x, t.unweighted.y, t.unweighted.z,
-                    t.pixelX, t.pixelY);
+    for (auto& t : rec.techniques) {
+        std::printf("  %-16s %-10s %s w=%.6f f/p=(%.4g %.4g %.4g) -> pixel %d,%d%s\n", techniqueName(t.st).c_str(),
+                    t.pathClass.c_str(), t.visible ? "visible " : "occluded", t.weight, t.unweighted.x, t.unweighted.y,
+                    t.unweighted.z, t.pixelX, t.pixelY, t.inClass ? "" : " (not in --paths)");
+        std::printf("      f/p =");
+        for (size_t i = 0; i < t.factors.size(); ++i)
+            std::printf("%s %s=(%.4g %.4g %.4g)", i ? " x" : "", t.factors[i].name.c_str(), t.factors[i].value.x,
+                        t.factors[i].value.y, t.factors[i].value.z);
+        std::printf("\n");
+    }
     std::printf("sum at this pixel (t >= 2): %.6g %.6g %.6g\n", rec.pixelSum.x, rec.pixelSum.y, rec.pixelSum.z);
     return 0;
 }

@@ -120,6 +120,11 @@ void hashTechnique(Hash& h, const TechniqueRecord& t) {
     h.doubles(t.pE);
     h.value(t.pixelX);
     h.value(t.pixelY);
+    for (const FactorRecord& f : t.factors) {
+        h.text(f.name);
+        h.value(f.value);
+    }
+    h.text(t.pathClass);
 }
 
 std::string recordHash(const std::string& sceneName, Algorithm a) {

@@ -28,7 +28,7 @@ struct Covered {
     std::set<std::string> kinds;  // "s=0", "s=1", "t=0", "t=1", "s,t>=2"
 };
 
-void checkScene(const std::string& spec, Algorithm a, Covered& cov) {
+void checkScene(const std::string& spec, Algorithm a, Covered& cov, int samples = 60) {
     Scene scene = scenes::loadScene(spec, 48, 48);
     RenderSettings st;
     st.algorithm = a;
@@ -39,7 +39,7 @@ void checkScene(const std::string& spec, Algorithm a, Covered& cov) {
     BidirectionalIntegrator::Scratch sc;
     CounterRng pick(3, 0, 0, Stream::Eye);
     int checked = 0;
-    for (int i = 0; i < 60; ++i) {
+    for (int i = 0; i < samples; ++i) {
         const int x = std::min(47, int(pick.next() * 48)), y = std::min(47, int(pick.next() * 48));
         PathRecord rec;
         integ.sample(x, y, uint64_t(i), sink, sc, &rec);
@@ -70,7 +70,8 @@ TEST(InspectorFactors, ProductIsFOverPForEveryClassroomScene) {
     Covered cov;
     for (const scenes::ClassroomScene& c : scenes::classroomScenes())
         checkScene(std::string(PATHLAB_SOURCE_DIR) + "/assets/scenes/" + c.file, Algorithm::BPT, cov);
-    for (const char* s : {"cornell-smallvcm", "furnace:lens=0.1"}) checkScene(s, Algorithm::BPT, cov);
+    checkScene("cornell-smallvcm", Algorithm::BPT, cov);
+    checkScene("furnace:lens=0.1", Algorithm::BPT, cov, 4000);  // t = 0: a light subpath must hit the lens
     EXPECT_EQ(cov.kinds.size(), 5u) << "every kind of technique: s=0, s=1, t=0, t=1, s,t>=2";
 }
 
