@@ -3,6 +3,7 @@
 // none along the direction mirrored the other way; a Lambert lobe is drawn
 // above its surface, never below it.
 #include <gtest/gtest.h>
+#include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
 #include "renderer/vertex_lobe.h"
 #include "scenes/scene_builder.h"
@@ -75,6 +76,7 @@ TEST_F(LobeViewTest, MirrorLobeLightsTheReflectedDirection) {
     const OrbitCamera cam = defaultOrbit(*scene);
     const int W = 640, H = 480;
     const Rgba8Image shot = draw(scene, cam, o, W, H);
+    if (const char* dump = std::getenv("PATHLAB_DUMP_LOBE")) writePng(std::string(dump) + "-mirror.png", shot);
     const Vec3 reflected = glm::normalize(Vec3(-1.f, 0.f, 1.f)), other = glm::normalize(Vec3(1.f, 0.f, 1.f));
     for (float f : {0.3f, 0.5f, 0.7f, 0.9f}) {
         const glm::vec2 p = projectHere(cam, W, H, o.at + reflected * f), q = projectHere(cam, W, H, o.at + other * f);
@@ -95,6 +97,7 @@ TEST_F(LobeViewTest, LambertLobeIsAboveItsSurface) {
     const OrbitCamera cam = defaultOrbit(*scene);
     const int W = 640, H = 480;
     const Rgba8Image shot = draw(scene, cam, o, W, H);
+    if (const char* dump = std::getenv("PATHLAB_DUMP_LOBE")) writePng(std::string(dump) + "-lambert.png", shot);
     int lit = 0;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) lit += near(shot.at(x, y), kLobeColour);
