@@ -166,6 +166,7 @@ std::string GuiApp::applyState(const GuiState& s) {
         st_.pixel.reset();
     session_->setErrorHistory(st_.errorCurves);
     techniquesField_ = st_.settings.techniques;
+    pathsField_ = st_.settings.paths;
     sceneField_ = st_.scene;
     record_.reset();
     recordSample_ = ~0ull;
@@ -251,6 +252,7 @@ void GuiApp::applySettings(const RenderSettings& s) {
         st_.settings = s;
         if (!sameTechniques(techniquesField_, s.techniques, s.maxLength))
             techniquesField_ = s.techniques;  // changed elsewhere (the grid): show the new list
+        pathsField_ = s.paths;
         record_.reset();
         recordSample_ = ~0ull;
     } catch (const std::exception& e) {
@@ -439,6 +441,7 @@ void GuiApp::drawSceneInto(viz::Canvas& c, const viz::Rect& area, int fbHeight, 
     }
     overlay.highlight = hovered_;
     overlay.labels = labels;
+    if (record_) overlay.lobe = lobePicker_.overlay();
     viz::SceneViewOptions opt;
     opt.cutaway = st_.cutaway;
     projected_ = sceneView_.draw(c, area, fbHeight, orbit_, opt, overlay);

@@ -1,6 +1,7 @@
 #include "render_flags.h"
 #include <map>
 #include "parse_values.h"
+#include "renderer/path_expression.h"
 
 namespace pl::app {
 
@@ -24,6 +25,8 @@ void addRenderFlags(CLI::App& c, RenderFlags& f) {
     c.add_option("--sampler", f.sampler, "independent | sobol (Owen-scrambled, docs/sampler.md)")
         ->check(CLI::IsMember({"independent", "sobol"}))
         ->capture_default_str();
+    c.add_option("--paths", o.settings.paths,
+                 "only paths of this light path expression, e.g. 'L S+ D E' (L D G S E . | * + ? ( ), leading !)");
 }
 
 void addNoDefaultLightFlag(CLI::App& c, RenderOptions& o) {
@@ -46,6 +49,7 @@ RenderOptions resolveRenderFlags(const RenderFlags& f) {
         o.height = e.height;
     }
     (void)TechniqueMask::parse(o.settings.techniques, o.settings.maxLength);  // fail before any work
+    if (!o.settings.paths.empty()) (void)PathExpression::parse(o.settings.paths);
     return o;
 }
 

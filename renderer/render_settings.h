@@ -24,6 +24,7 @@ struct RenderSettings {
     std::string techniques = "all";  // TechniqueMask::parse syntax, intersected with the algorithm's set
     bool explicitMis = false;        // use the explicit weights even when the recursive ones apply
     SamplerKind sampler = SamplerKind::Independent;  // where the random numbers come from (sampler.h)
+    std::string paths;  // light path expression (path_expression.h): only these paths; empty: all
 };
 
 // The techniques the algorithm uses, intersected with the user's list.
