@@ -310,16 +310,28 @@ void listUnchecked(const json& j, const std::map<std::string, json>& checked, co
 // Each JSON field of a vertex with its PathRecord value.
 void expectVertex(const json& j, const VertexRecord& v) {
     auto vec = [](const Vec3& a) { return json::array({a.x, a.y, a.z}); };
-    const std::map<std::string, json> want = {
-        {"name", v.name},         {"kind", v.kind},         {"p", vec(v.p)},       {"n", vec(v.n)},
-        {"ns", vec(v.ns)},        {"material", v.material}, {"light", v.light},    {"delta", v.delta},
-        {"infinite", v.infinite}, {"pdf_fwd", v.pdfFwd},    {"pdf_rev", v.pdfRev}, {"throughput", vec(v.throughput)}};
+    const std::map<std::string, json> want = {{"name", v.name},
+                                              {"kind", v.kind},
+                                              {"p", vec(v.p)},
+                                              {"n", vec(v.n)},
+                                              {"ns", vec(v.ns)},
+                                              {"material", v.material},
+                                              {"light", v.light},
+                                              {"delta", v.delta},
+                                              {"infinite", v.infinite},
+                                              {"pdf_fwd", v.pdfFwd},
+                                              {"pdf_rev", v.pdfRev},
+                                              {"throughput", vec(v.throughput)},
+                                              {"material_name", v.materialName},
+                                              {"light_name", v.lightName}};
     for (const auto& [k, value] : want) EXPECT_EQ(j.at(k), value) << v.name << "." << k;
     listUnchecked(j, want, {});
 }
 
 void expectTechnique(const json& j, const TechniqueRecord& t) {
     auto vec = [](const Vec3& a) { return json::array({a.x, a.y, a.z}); };
+    json factors = json::array();
+    for (const FactorRecord& f : t.factors) factors.push_back({{"name", f.name}, {"value", vec(f.value)}});
     const std::map<std::string, json> want = {
         {"s", t.st.s},
         {"t", t.st.t},
@@ -334,7 +346,10 @@ void expectTechnique(const json& j, const TechniqueRecord& t) {
         {"pdfs", t.pdfs},
         {"pL", t.pL},
         {"pE", t.pE},
-        {"G", t.G},
+        {"G", t.st.s == 0 || t.st.t == 0 ? json(nullptr) : json(t.G)},  // no connecting segment: no G
+        {"factors", factors},
+        {"path_class", t.pathClass},
+        {"in_class", t.inClass},
         {"fs_light", vec(t.fsLight)},
         {"fs_eye", vec(t.fsEye)},
         {"pixel", json::array({t.pixelX, t.pixelY})},
@@ -343,7 +358,9 @@ void expectTechnique(const json& j, const TechniqueRecord& t) {
     for (const auto& [k, value] : want) EXPECT_EQ(j.at(k), value) << what << "." << k;
     listUnchecked(j, want, {"segment", "sampled_light_vertex"});
     EXPECT_EQ(j.contains("segment"), t.hasSegment) << what;
-    if (t.hasSegment) EXPECT_EQ(j["segment"], json::array({vec(t.from), vec(t.to)})) << what;
+    if (t.hasSegment) {
+        EXPECT_EQ(j["segment"], json::array({vec(t.from), vec(t.to)})) << what;
+    }
     EXPECT_EQ(j.contains("sampled_light_vertex"), t.hasSampledLight) << what;
     if (t.hasSampledLight) expectVertex(j["sampled_light_vertex"], t.sampledLight);
 }
