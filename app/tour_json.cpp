@@ -347,11 +347,11 @@ Tour loadTour(const std::string& path, const StateCheck& extra) {
     json j;
     try {
         j = json::parse(f);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range (a number too large)
         std::string what = e.what();
-        auto pos = what.find("parse error");
-        throw std::runtime_error(path + ": not valid JSON (" + (pos == std::string::npos ? what : what.substr(pos)) +
-                                 ")");
+        const auto pos = what.find("] ");  // after "[json.exception.parse_error.101] "
+        throw std::runtime_error(path + ": not valid JSON (" +
+                                 (pos == std::string::npos ? what : what.substr(pos + 2)) + ")");
     }
     try {
         Tour t = tourFromJson(j, extra);

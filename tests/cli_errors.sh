@@ -29,6 +29,11 @@ expect 2 "outside" -- inspect --scene furnace --pixel 999,0
 expect 2 "path expression \"L S+ (D E\": '(' is never closed at position 6" -- render --scene furnace --spp 1 --paths "L S+ (D E"
 expect 2 "unknown symbol 'X'" -- inspect --scene furnace --pixel 1,1 --paths "L X E"
 expect 2 "pixel" -- inspect --scene furnace --pixel abc
+# A state file with a number JSON cannot hold (found by the state-file fuzzer).
+if "$PL" screenshot --help >/dev/null 2>&1; then
+    states="$(cd "$(dirname "$0")" && pwd)/state_corpus"
+    expect 2 "number-overflow.json: not valid JSON (number overflow parsing" -- screenshot --state "$states/number-overflow.json" --out "$tmp/x.png"
+fi
 # glTF files: each error names the file, on one line.
 corpus="$(cd "$(dirname "$0")" && pwd)/gltf_corpus"
 expect 2 "missing.gltf: no such file" -- render --scene "$tmp/missing.gltf" --spp 1

@@ -305,6 +305,10 @@ TEST(TourJson, FileErrorsNameTheFile) {
     EXPECT_EQ(message(bad), bad + ": step 1 'Light tracing': 'state.render.seed': expected a number");
     EXPECT_EQ(message(broken).rfind(broken + ": not valid JSON (parse error", 0), 0u) << message(broken);
     EXPECT_EQ(message((dir / "none.json").string()), (dir / "none.json").string() + ": cannot open tour file");
+    // A number JSON cannot hold is an error of the file too, not an uncaught exception.
+    const std::string huge = (dir / "huge.json").string();
+    std::ofstream(huge) << R"({"title": "T", "steps": [{"title": "A", "state": {"render": {"seed": 2E444}}}]})";
+    EXPECT_EQ(message(huge), huge + ": not valid JSON (number overflow parsing '2E444')");
     // An extra state check (the window's) is applied to each step's resolved state.
     const std::string ok = (dir / "ok.json").string();
     std::ofstream(ok) << R"({"title": "T", "steps": [{"title": "A"}, {"title": "B", "state": {"sceneView": 1}}]})";
