@@ -1,4 +1,5 @@
 #include "gui_actions.h"
+#include "json_fields.h"
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -177,17 +178,7 @@ std::vector<GuiAction> actionsFromJson(const json& j) {
 }
 
 std::vector<GuiAction> loadActions(const std::string& path) {
-    std::ifstream f(path);
-    if (!f) throw std::runtime_error(path + ": cannot open the action file");
-    json j;
-    try {
-        j = json::parse(f);
-    } catch (const json::exception& e) {  // parse_error, or out_of_range (a number too large)
-        std::string what = e.what();
-        const auto pos = what.find("] ");  // after "[json.exception.parse_error.101] "
-        throw std::runtime_error(path + ": not valid JSON (" +
-                                 (pos == std::string::npos ? what : what.substr(pos + 2)) + ")");
-    }
+    const json j = readJsonFile(path, "the action file");
     try {
         return actionsFromJson(j);
     } catch (const std::exception& e) {

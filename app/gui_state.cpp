@@ -1,4 +1,5 @@
 #include "gui_state.h"
+#include "json_fields.h"
 #include "renderer/path_expression.h"
 #include "viz/technique_grid.h"
 #include <cmath>
@@ -324,17 +325,7 @@ GuiState stateFromJson(const json& j) {
 }
 
 GuiState loadState(const std::string& path) {
-    std::ifstream f(path);
-    if (!f) throw std::runtime_error(path + ": cannot open state file");
-    json j;
-    try {
-        j = json::parse(f);
-    } catch (const json::exception& e) {  // parse_error, or out_of_range (a number too large)
-        std::string what = e.what();
-        const auto pos = what.find("] ");  // after "[json.exception.parse_error.101] "
-        throw std::runtime_error(path + ": not valid JSON (" +
-                                 (pos == std::string::npos ? what : what.substr(pos + 2)) + ")");
-    }
+    const json j = readJsonFile(path, "state file");
     try {
         return stateFromJson(j);
     } catch (const std::exception& e) {

@@ -4,11 +4,28 @@
 #pragma once
 #include <nlohmann/json.hpp>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <stdexcept>
 #include <string>
 
 namespace pl::app {
+
+// The JSON of a file; throws std::runtime_error("PATH: cannot open WHAT") or
+// ("PATH: not valid JSON (parse error at ...)"), also for a number too large
+// for a double (nlohmann's out_of_range).
+inline nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
+    std::ifstream f(path);
+    if (!f) throw std::runtime_error(path + ": cannot open " + what);
+    try {
+        return nlohmann::json::parse(f);
+    } catch (const nlohmann::json::exception& e) {
+        const std::string text = e.what();
+        const auto pos = text.find("] ");  // after "[json.exception.parse_error.101] "
+        throw std::runtime_error(path + ": not valid JSON (" +
+                                 (pos == std::string::npos ? text : text.substr(pos + 2)) + ")");
+    }
+}
 
 class JsonFields {
 public:

@@ -342,17 +342,7 @@ json tourToJson(const Tour& tour) {
 }
 
 Tour loadTour(const std::string& path, const StateCheck& extra) {
-    std::ifstream f(path);
-    if (!f) throw std::runtime_error(path + ": cannot open tour file");
-    json j;
-    try {
-        j = json::parse(f);
-    } catch (const json::exception& e) {  // parse_error, or out_of_range (a number too large)
-        std::string what = e.what();
-        const auto pos = what.find("] ");  // after "[json.exception.parse_error.101] "
-        throw std::runtime_error(path + ": not valid JSON (" +
-                                 (pos == std::string::npos ? what : what.substr(pos + 2)) + ")");
-    }
+    const json j = readJsonFile(path, "tour file");
     try {
         Tour t = tourFromJson(j, extra);
         t.source = path;
