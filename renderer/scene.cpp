@@ -9,6 +9,10 @@ struct Scene::Embree {
     RTCScene scene = nullptr;
     std::vector<int> geomKind;   // 0 mesh, 1 spheres
     std::vector<int> geomIndex;  // index into meshes (kind 0)
+    // A few spheres are tested by intersect() and occluded() themselves, after
+    // (before) the BVH: cheaper than Embree's user-geometry callbacks.
+    bool directSpheres = false;
+    unsigned sphereGeomId = RTC_INVALID_GEOMETRY_ID;
     ~Embree() {
         if (scene) rtcReleaseScene(scene);
         if (device) rtcReleaseDevice(device);
@@ -47,6 +51,9 @@ size_t Scene::triangleCount() const {
 
 namespace {
 
+// Up to this many spheres are tested directly (Scene::Embree::directSpheres).
+constexpr size_t kDirectSpheres = 8;
+
 // Ray-sphere in double precision (robust for large spheres and origins inside).
 // The roots t0 <= t1 of a ray with a sphere, in double. A ray that starts ON the sphere (a
 // vertex on it, off by float rounding: within 4e-7 of the larger of |o| and r) meets it only
@@ -68,6 +75,25 @@ bool sphereRoots(const Sphere& s, const glm::dvec3& o, const glm::dvec3& d, doub
     return true;
 }
 
+// The nearest root of the sphere in (tnear, tfar): shortens tfar to it.
+bool sphereNearest(const Sphere& s, const Vec3& org, const Vec3& dir, float tnear, float& tfar) {
+    glm::dvec3 o(org), d(dir);
+    double t0, t1;
+    if (!sphereRoots(s, o, d, t0, t1)) return false;
+    double t = t0 > tnear ? t0 : t1;
+    if (t <= tnear || t >= tfar) return false;
+    tfar = float(t);
+    return true;
+}
+
+// Does the sphere cut the segment (tnear, tfar)?
+bool sphereBlocks(const Sphere& s, const Vec3& org, const Vec3& dir, float tnear, float tfar) {
+    glm::dvec3 o(org), d(dir);
+    double t0, t1;
+    if (!sphereRoots(s, o, d, t0, t1)) return false;
+    return (t0 > tnear && t0 < tfar) || (t1 > tnear && t1 < tfar);
+}
+
 // Ray-sphere in double precision (robust for large spheres and origins inside).
 void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
     if (!args->valid[0]) return;
@@ -75,13 +101,9 @@ void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
     const Sphere& s = spheres[args->primID];
     RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
     RTCRay& ray = rh->ray;
-    glm::dvec3 o(ray.org_x, ray.org_y, ray.org_z), d(ray.dir_x, ray.dir_y, ray.dir_z), c(s.center);
-    double t0, t1;
-    if (!sphereRoots(s, o, d, t0, t1)) return;
-    double t = t0 > ray.tnear ? t0 : t1;
-    if (t <= ray.tnear || t >= ray.tfar) return;
-    ray.tfar = float(t);
-    glm::dvec3 n = glm::normalize(o + d * t - c);
+    const Vec3 o(ray.org_x, ray.org_y, ray.org_z), d(ray.dir_x, ray.dir_y, ray.dir_z);
+    if (!sphereNearest(s, o, d, ray.tnear, ray.tfar)) return;
+    glm::dvec3 n = glm::normalize(glm::dvec3(o) + glm::dvec3(d) * double(ray.tfar) - glm::dvec3(s.center));
     rh->hit.Ng_x = float(n.x);
     rh->hit.Ng_y = float(n.y);
     rh->hit.Ng_z = float(n.z);
@@ -96,10 +118,8 @@ void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
     auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
     const Sphere& s = spheres[args->primID];
     RTCRay* ray = reinterpret_cast<RTCRay*>(args->ray);
-    glm::dvec3 o(ray->org_x, ray->org_y, ray->org_z), d(ray->dir_x, ray->dir_y, ray->dir_z);
-    double t0, t1;
-    if (!sphereRoots(s, o, d, t0, t1)) return;
-    if ((t0 > ray->tnear && t0 < ray->tfar) || (t1 > ray->tnear && t1 < ray->tfar)) ray->tfar = -INFINITY;
+    const Vec3 o(ray->org_x, ray->org_y, ray->org_z), d(ray->dir_x, ray->dir_y, ray->dir_z);
+    if (sphereBlocks(s, o, d, ray->tnear, ray->tfar)) ray->tfar = -INFINITY;
 }
 
 void sphereBounds(const RTCBoundsFunctionArguments* args) {
@@ -290,7 +310,12 @@ void Scene::buildBvh() {
                                    sizeof(glm::uvec3), m.triangles.size());
         attach(g, 0, int(mi));
     }
-    if (!spheres.empty()) {
+    embree_->directSpheres = !spheres.empty() && spheres.size() <= kDirectSpheres;
+    if (embree_->directSpheres) {  // no Embree geometry: the id it would have
+        embree_->sphereGeomId = unsigned(embree_->geomKind.size());
+        embree_->geomKind.push_back(1);
+        embree_->geomIndex.push_back(-1);
+    } else if (!spheres.empty()) {
         RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_USER);
         rtcSetGeometryUserPrimitiveCount(g, unsigned(spheres.size()));
         rtcSetGeometryUserData(g, spheres.data());
@@ -322,6 +347,12 @@ bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit&
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(embree_->scene, &ctx, &rh);
+    if (embree_->directSpheres)
+        for (size_t i = 0; i < spheres.size(); ++i)
+            if (sphereNearest(spheres[i], o, d, tMin, rh.ray.tfar)) {
+                rh.hit.geomID = embree_->sphereGeomId;
+                rh.hit.primID = unsigned(i);
+            }
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
     hit.t = rh.ray.tfar;
     hit.p = o + d * hit.t;
@@ -361,6 +392,9 @@ bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit&
 }
 
 bool Scene::occluded(const Vec3& o, const Vec3& d, float tMin, float tMax) const {
+    if (embree_->directSpheres)
+        for (const Sphere& s : spheres)
+            if (sphereBlocks(s, o, d, tMin, tMax)) return true;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRay ray;
