@@ -40,6 +40,7 @@ public:
         std::vector<PathVertex> light, eye;  // y0 .. y_{nL-1}, z0 .. z_{nE-1}
         double lightPDirect0 = 0.0;          // density of y0 under light sampling from y1
         uint64_t rays = 0;
+        PathDensities spareDensities;  // storage a technique's densities borrow (no allocation per sample)
     };
 
     BidirectionalIntegrator(const Scene& scene, const RenderSettings& settings);

@@ -14,4 +14,33 @@ struct BidirectionalIntegrator::Context {
     bool needDensities;  // the explicit weights are used, or an observer shows the densities
 };
 
+// A technique's densities use the scratch's vectors while it runs (they keep
+// their capacity from sample to sample) and hand them back at the end.
+class LentDensities {
+public:
+    // Lends only when `lend` (the technique fills its densities).
+    LentDensities(PathDensities& d, PathDensities& spare, bool lend) : d_(d), spare_(spare), lend_(lend) {
+        if (!lend_) return;
+        swapStorage();
+        d_.pL.clear();
+        d_.pE.clear();
+        d_.delta.clear();
+    }
+    ~LentDensities() {
+        if (lend_) swapStorage();
+    }
+    LentDensities(const LentDensities&) = delete;
+    LentDensities& operator=(const LentDensities&) = delete;
+
+private:
+    void swapStorage() {
+        d_.pL.swap(spare_.pL);
+        d_.pE.swap(spare_.pE);
+        d_.delta.swap(spare_.delta);
+    }
+    PathDensities& d_;
+    PathDensities& spare_;
+    bool lend_;
+};
+
 }  // namespace pl

@@ -35,6 +35,7 @@ void BidirectionalIntegrator::eyeHitsLight(int t, const Vec3& dir, const PathVer
 void BidirectionalIntegrator::weighEyeHit(TechniqueSample& c, const PathVertex& z, const RadianceQuery& q, float pick,
                                           double pL1, const Vec3& from, Context& ctx) const {
     const int k = c.st.t - 1;
+    LentDensities lent(c.densities, ctx.sc.spareDensities, ctx.needDensities || k < 2);
     const double pDirect = double(pick) * q.directPdfA, pEmit = double(pick) * q.emissionPdfW;
     if (ctx.observer) {  // f/p = Le beta(z_{t-1})
         c.factor(FactorKind::Le, q.radiance);
@@ -95,6 +96,7 @@ void BidirectionalIntegrator::lightHitsLens(int s, const WalkRay& ray, float tMa
     Vec2 raster;
     if (!(cosLens > 0.f) || !camera_.rasterPosition(z.p, z.p - ray.dir, raster)) return;
     TechniqueSample c;
+    LentDensities lent(c.densities, ctx.sc.spareDensities, ctx.needDensities || k < 2);
     c.st = {s, 0};
     c.px = int(raster.x);
     c.py = int(raster.y);
@@ -146,6 +148,7 @@ void BidirectionalIntegrator::nextEventEstimation(Sampler& rng, int t, Context& 
     BsdfEval ez = z.bsdf.evaluate(is.dirToLight);
     if (!(is.directPdfW > 0.f) || isBlack(is.radiance) || isBlack(ez.f)) return;
     TechniqueSample c;
+    LentDensities lent(c.densities, ctx.sc.spareDensities, ctx.needDensities);
     c.st = {1, t};
     c.px = ctx.px;
     c.py = ctx.py;
@@ -208,6 +211,7 @@ void BidirectionalIntegrator::connectVertices(int s, int t, Context& ctx) const 
     if (isBlack(ey.f)) return;
     const float cy = continuation(y), cz = continuation(z);
     TechniqueSample c;
+    LentDensities lent(c.densities, ctx.sc.spareDensities, ctx.needDensities);
     c.st = {s, t};
     c.px = ctx.px;
     c.py = ctx.py;
@@ -271,6 +275,7 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
     if (cosCam <= 0.f) return;
     const float pdfDirW = camera_.pdfDirW(cosCam);
     TechniqueSample c;
+    LentDensities lent(c.densities, ctx.sc.spareDensities, ctx.needDensities || s == 1);
     c.st = {s, 1};
     c.px = std::min(int(raster.x), camera_.width() - 1);
     c.py = std::min(int(raster.y), camera_.height() - 1);
