@@ -81,9 +81,11 @@ BsdfEval Bsdf::evaluate(const Vec3& wGen) const {
         e.pdfRev += pDiffuse_ * lambert::pdf(wFixLocal_);
     }
     if (pPhong_ > 0.f) {
-        float cosA = phong::cosAlpha(wFixLocal_, wl);
-        e.f += phong::eval(ks_, exponent_, cosA);
-        float p = pPhong_ * phong::pdf(exponent_, cosA);
+        Rgb f;
+        float pdf;
+        phong::evalAndPdf(ks_, exponent_, phong::cosAlpha(wFixLocal_, wl), f, pdf);
+        e.f += f;
+        float p = pPhong_ * pdf;
         e.pdfFwd += p;
         e.pdfRev += p;
     }

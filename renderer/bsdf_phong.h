@@ -17,6 +17,17 @@ inline Rgb eval(const Rgb& rho, float n, float cosA) {
     return cosA <= 0.f ? Rgb(0.f) : rho * ((n + 2.f) * 0.5f * kInvPi * std::pow(cosA, n));
 }
 inline float pdf(float n, float cosA) { return pdfPowerCosine(cosA, n); }
+// eval() and pdf() together, the same numbers from one cos^n.
+inline void evalAndPdf(const Rgb& rho, float n, float cosA, Rgb& f, float& p) {
+    if (cosA <= 0.f) {
+        f = Rgb(0.f);
+        p = 0.f;
+        return;
+    }
+    const float cosN = std::pow(cosA, n);
+    f = rho * ((n + 2.f) * 0.5f * kInvPi * cosN);
+    p = (n + 1.f) * (0.5f * kInvPi) * cosN;
+}
 inline Vec3 sample(const Vec3& wFixLocal, float n, float u1, float u2) {
     return Frame(mirrorLocal(wFixLocal)).toWorld(samplePowerCosine(u1, u2, n));
 }
