@@ -1,106 +1,283 @@
-// pathlab-bench: throughput and peak memory on SmallVCM's scene 1 (512x512,
-// max length 10), compared with SmallVCM measured
-// on this project's 2-core machine: BPT 0.375 M samples/s (16 spp in 11.2 s),
-// PT 1.27 M paths/s, BPT peak memory 250 MB. SmallVCM always uses Russian
-// roulette, so the comparable rows are the "--rr" ones. Each configuration
-// runs in its own child process so that its peak memory is its own.
-#include <sys/resource.h>
-#include <sys/wait.h>
+// pathlab-bench: throughput, peak memory and ray rate on SmallVCM's scene 1
+// (512x512, max length 10), against SmallVCM itself (--smallvcm PATH, run in
+// the same call, alternating with PathLab's runs) or, without it, against
+// SmallVCM figures stored from an earlier run. SmallVCM always uses Russian
+// roulette, so the comparable rows are the "--rr" ones. Every PathLab
+// configuration runs in its own child process so that its peak memory is its own.
 #include <unistd.h>
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
-#include "renderer/progressive_renderer.h"
-#include "scenes/scene_library.h"
+#include "equal_time.h"
+#include "io/image_file.h"
+#include "pathlab_run.h"
+#include "run_stats.h"
+#include "smallvcm_run.h"
 
 using namespace pl;
+using namespace pl::bench;
 
 namespace {
-struct Config {
-    std::string name;
-    Algorithm algo;
-    bool rr, techniqueImages;
-    double anchor;  // SmallVCM's samples/s, 0 = none
-};
-struct Result {
-    double samplesPerSecond = 0, raysPerSecond = 0, seconds = 0, peakMB = 0;
-    int spp = 0;
+
+// SmallVCM on this project's 2-core machine, from `pathlab-bench --runs 3 --smallvcm` (medians).
+constexpr const char* kStoredDate = "2026-12-16";
+const std::map<std::string, double> kStoredSamplesPerSecond = {{"bpt", 0.375}, {"pt", 1.27}};  // M samples/s
+constexpr double kStoredVcmSecondsPerIteration = 0;                                            // not stored
+constexpr double kStoredBptPeakMB = 250;
+
+struct Row {
+    PathLabConfig config;
+    std::string smallvcm;  // SmallVCM's algorithm this row compares with, or empty
 };
 
-Result runConfig(const Config& c, const std::string& scene, int spp, int threads) {
-    Scene sc = scenes::loadScene(scene, 512, 512);
-    RenderSettings st;
-    st.algorithm = c.algo;
-    st.russianRoulette = c.rr;
-    st.maxLength = 10;
-    ProgressiveRenderer r(sc, st, c.techniqueImages, threads);
-    r.renderIteration();  // warm-up: page in buffers, spin up threads
-    r.reset();
-    for (int i = 0; i < spp; ++i) r.renderIteration();
-    Result res;
-    res.spp = spp;
-    res.seconds = r.seconds();
-    res.samplesPerSecond = double(spp) * 512 * 512 / r.seconds();
-    res.raysPerSecond = double(r.rays()) / r.seconds();
-    rusage u;
-    getrusage(RUSAGE_SELF, &u);
-    res.peakMB = u.ru_maxrss / 1024.0;
-    return res;
+const std::vector<Row> kRows = {
+    {{"bpt --rr", Algorithm::BPT, true, false, true}, "bpt"},
+    {{"bpt --rr, technique images", Algorithm::BPT, true, true, false}, "bpt"},
+    {{"pt --rr", Algorithm::PT, true, false, true}, "pt"},
+    {{"bpt (no rr)", Algorithm::BPT, false, false, false}, ""},
+    {{"bpt (no rr), technique images", Algorithm::BPT, false, true, false}, ""},
+    {{"pt (no rr)", Algorithm::PT, false, false, false}, ""},
+};
+
+// PathLab's algorithm of this name, if it has one (the VCM row waits for "vcm").
+std::optional<Algorithm> pathlabAlgorithm(const std::string& name) {
+    for (int i = 0; i < 16; ++i)
+        if (name == algorithmName(Algorithm(i))) return Algorithm(i);
+    return std::nullopt;
 }
+
+struct Options {
+    int spp = 16, threads = 0, runs = 1;
+    std::string scene = "cornell-smallvcm", smallvcm, reference, workDir;
+    std::vector<std::string> rayScenes;
+    double equalTime = 0;
+    int referenceIterations = 256;
+    bool vcm = false;
+};
+
+std::string cell(const RunStats& s, const char* fmt, int runs) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, fmt, s.median);
+    std::string out = buf;
+    if (runs > 1) {
+        char lo[32], hi[32];
+        std::snprintf(lo, sizeof lo, fmt, s.min);
+        std::snprintf(hi, sizeof hi, fmt, s.max);
+        out += std::string(" [") + lo + "-" + hi + "]";
+    }
+    return out;
+}
+
+struct Samples {
+    std::map<std::string, std::vector<double>> v;  // series name -> one value per run
+    RunStats operator()(const std::string& k) const { return v.count(k) ? runStats(v.at(k)) : RunStats{}; }
+    bool has(const std::string& k) const { return v.count(k) > 0; }
+};
+
+void smallvcmRun(const Options& o, const std::string& algo, Samples& s) {
+    const std::string out = o.workDir + "/smallvcm-" + algo + ".hdr";
+    SmallVcmRun r = runSmallVcm(o.smallvcm, algo, o.spp, 0, out);
+    s.v["smallvcm " + algo + " samples/s"].push_back(double(o.spp) * 512 * 512 / r.wallSeconds * 1e-6);
+    s.v["smallvcm " + algo + " s/iteration"].push_back(r.wallSeconds / o.spp);
+    s.v["smallvcm " + algo + " peak MB"].push_back(r.peakMB);
+}
+
+void pathlabRow(const Options& o, const Row& row, const std::string& scene, Samples& s) {
+    PathLabRun r = runPathLab(row.config, scene, o.spp, o.threads);
+    const std::string k = scene + "|" + row.config.name;
+    s.v[k + " seconds"].push_back(r.seconds);
+    s.v[k + " samples/s"].push_back(r.samplesPerSecond * 1e-6);  // M
+    s.v[k + " rays/s"].push_back(r.raysPerSecond * 1e-6);
+    s.v[k + " peak MB"].push_back(r.peakMB);
+    if (!row.config.bareLoop) return;
+    if (r.bareClosest + r.bareShadow != r.rays || r.bareShadow != r.shadowRays)
+        throw std::runtime_error("the bare loop traced other counts than the render's");
+    s.v[k + " shadow fraction"].push_back(100.0 * double(r.shadowRays) / double(r.rays));
+    s.v[k + " bare rays/s"].push_back(r.bareRaysPerSecond * 1e-6);
+    s.v[k + " stream rays/s"].push_back(r.streamRaysPerSecond * 1e-6);
+    s.v[k + " fraction"].push_back(r.raysPerSecond / r.bareRaysPerSecond);
+    s.v[k + " stream fraction"].push_back(r.raysPerSecond / r.streamRaysPerSecond);
+}
+
+// One run: PathLab's rows, each SmallVCM algorithm right after the first row comparing with it.
+void oneRun(const Options& o, Samples& s) {
+    std::map<std::string, bool> done;
+    for (const Row& row : kRows) {
+        pathlabRow(o, row, o.scene, s);
+        if (o.smallvcm.empty() || row.smallvcm.empty() || done[row.smallvcm]) continue;
+        smallvcmRun(o, row.smallvcm, s);
+        done[row.smallvcm] = true;
+    }
+    if (!o.smallvcm.empty() && o.vcm) smallvcmRun(o, "vcm", s);
+    for (const std::string& scene : o.rayScenes) pathlabRow(o, kRows[0], scene, s);
+    // Ratios within this run (PathLab's and SmallVCM's runs alternate).
+    const size_t run = s.v[o.scene + "|" + kRows[0].config.name + " samples/s"].size() - 1;
+    for (const Row& row : kRows) {
+        if (row.smallvcm.empty()) continue;
+        double ours = s.v[o.scene + "|" + row.config.name + " samples/s"][run];
+        double theirs = o.smallvcm.empty() ? kStoredSamplesPerSecond.at(row.smallvcm)
+                                           : s.v["smallvcm " + row.smallvcm + " samples/s"][run];
+        s.v[row.config.name + " ratio"].push_back(ours / theirs);
+    }
+}
+
+void printThroughput(const Options& o, const Samples& s) {
+    std::printf("\n%-30s %-22s %-22s %-22s %-18s %-20s\n", "configuration", "seconds", "M samples/s", "M rays/s",
+                "peak MB", "vs SmallVCM");
+    for (const Row& row : kRows) {
+        const std::string k = o.scene + "|" + row.config.name;
+        std::string ratio = row.smallvcm.empty() ? "" : cell(s(row.config.name + " ratio"), "%.2fx", o.runs);
+        std::printf("%-30s %-22s %-22s %-22s %-18s %-20s\n", row.config.name.c_str(),
+                    cell(s(k + " seconds"), "%.2f", o.runs).c_str(), cell(s(k + " samples/s"), "%.3f", o.runs).c_str(),
+                    cell(s(k + " rays/s"), "%.2f", o.runs).c_str(), cell(s(k + " peak MB"), "%.0f", o.runs).c_str(),
+                    ratio.c_str());
+    }
+}
+
+void printSmallVcm(const Options& o, const Samples& s) {
+    if (o.smallvcm.empty()) {
+        std::printf(
+            "\nSmallVCM not run (--smallvcm PATH runs it in this call): the ratios above are against its "
+            "figures stored from another run on this project's 2-core machine (%s), BPT %.3f and PT %.2f "
+            "M samples/s, BPT peak %.0f MB; this machine and its load may differ.\n",
+            kStoredDate, kStoredSamplesPerSecond.at("bpt"), kStoredSamplesPerSecond.at("pt"), kStoredBptPeakMB);
+        return;
+    }
+    std::printf("\n%-30s %-22s %-22s %-18s\n", "SmallVCM (wall time)", "s per iteration", "M samples/s", "peak MB");
+    for (const char* a : {"bpt", "pt", "vcm"}) {
+        const std::string k = std::string("smallvcm ") + a;
+        if (!s.has(k + " samples/s")) continue;
+        std::printf("%-30s %-22s %-22s %-18s\n", k.c_str(), cell(s(k + " s/iteration"), "%.3f", o.runs).c_str(),
+                    cell(s(k + " samples/s"), "%.3f", o.runs).c_str(), cell(s(k + " peak MB"), "%.0f", o.runs).c_str());
+    }
+}
+
+// VCM: PathLab's time per iteration against SmallVCM's, once PathLab has a "vcm" algorithm.
+void printVcm(const Options& o, const Samples& s) {
+    const bool theirs = s.has("smallvcm vcm s/iteration");
+    const std::string smallvcm = theirs ? cell(s("smallvcm vcm s/iteration"), "%.3f", o.runs)
+                                 : o.smallvcm.empty() && kStoredVcmSecondsPerIteration > 0
+                                     ? std::to_string(kStoredVcmSecondsPerIteration) + " (stored)"
+                                     : "not run (--smallvcm PATH --vcm)";
+    const std::string ours = pathlabAlgorithm("vcm") ? "(not yet measured by pathlab-bench)" : "n/a";
+    std::printf("\nvcm, s per iteration: PathLab %s, SmallVCM %s\n", ours.c_str(), smallvcm.c_str());
+}
+
+void printRays(const Options& o, const Samples& s) {
+    std::printf(
+        "\nrays/s against a bare Embree loop on the same Embree scene (robust mode), the same number of "
+        "closest-hit and occlusion rays as the render counted, replayed from the rays of %d recorded "
+        "samples (no random numbers, no shading in the loop), oneTBB on the same threads:\n",
+        1 << 16);
+    std::printf("%-18s %-12s %-10s %-20s %-20s %-16s %-20s %-16s\n", "scene", "config", "shadow %", "PathLab M rays/s",
+                "bare 1-ray M rays/s", "fraction", "bare 1M M rays/s", "fraction");
+    std::vector<std::pair<std::string, const Row*>> list = {{o.scene, &kRows[0]}, {o.scene, &kRows[2]}};
+    for (const std::string& sc : o.rayScenes) list.push_back({sc, &kRows[0]});
+    for (auto& [scene, row] : list) {
+        const std::string k = scene + "|" + row->config.name;
+        if (!s.has(k + " fraction")) continue;
+        std::printf("%-18s %-12s %-10s %-20s %-20s %-16s %-20s %-16s\n", scene.c_str(), row->config.name.c_str(),
+                    cell(s(k + " shadow fraction"), "%.0f", 1).c_str(), cell(s(k + " rays/s"), "%.2f", o.runs).c_str(),
+                    cell(s(k + " bare rays/s"), "%.2f", o.runs).c_str(),
+                    cell(s(k + " fraction"), "%.2f", o.runs).c_str(),
+                    cell(s(k + " stream rays/s"), "%.2f", o.runs).c_str(),
+                    cell(s(k + " stream fraction"), "%.2f", o.runs).c_str());
+    }
+}
+
+Image loadReference(const Options& o) {
+    if (!o.reference.empty()) return readImage(o.reference);
+    const std::string out = o.workDir + "/smallvcm-bpt-reference.hdr";
+    std::printf("reference: SmallVCM bpt, %d iterations ...\n", o.referenceIterations);
+    std::fflush(stdout);
+    runSmallVcm(o.smallvcm, "bpt", o.referenceIterations, 0, out);
+    return readImage(out);
+}
+
+void runEqualTime(const Options& o, const Image& reference) {
+    std::vector<double> ours, theirs, ratio, tOurs, tTheirs;
+    EqualTimeResult last;
+    for (int i = 0; i < o.runs; ++i) {
+        last = equalTime(o.smallvcm, o.equalTime, int(sysconf(_SC_NPROCESSORS_ONLN)), reference, o.workDir, o.threads);
+        ours.push_back(last.relMsePathLab);
+        theirs.push_back(last.relMseSmallVcm);
+        ratio.push_back(last.relMsePathLab / last.relMseSmallVcm);
+        tOurs.push_back(last.pathlabSeconds);
+        tTheirs.push_back(last.smallvcmSeconds);
+    }
+    std::printf("\nequal time (reference: %s): SmallVCM bpt %s s wall, PathLab bpt --rr (power) %s s\n",
+                o.reference.empty() ? "SmallVCM bpt's converged image" : o.reference.c_str(),
+                cell(runStats(tTheirs), "%.1f", o.runs).c_str(), cell(runStats(tOurs), "%.1f", o.runs).c_str());
+    std::printf("relMSE: PathLab %s, SmallVCM %s, PathLab / SmallVCM %s\n",
+                cell(runStats(ours), "%.4f", o.runs).c_str(), cell(runStats(theirs), "%.4f", o.runs).c_str(),
+                cell(runStats(ratio), "%.2fx", o.runs).c_str());
+    std::printf(
+        "orientation and scale (last run): means PathLab %.4f, SmallVCM %.4f, reference %.4f; PathLab's "
+        "relMSE against the reference flipped upside down %.4f\n",
+        last.meanPathLab, last.meanSmallVcm, last.meanReference, last.relMsePathLabFlipped);
+    const double scale = last.meanPathLab / last.meanReference;
+    if (scale < 0.95 || scale > 1.05 || last.relMsePathLabFlipped < last.relMsePathLab)
+        std::printf("warning: PathLab's image and the reference differ in scale or orientation\n");
+}
+
+int fail(const std::string& message) {
+    std::fprintf(stderr, "pathlab-bench: %s\n", message.c_str());
+    return 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App cli{"pathlab-bench: PathLab vs SmallVCM's anchors on scene 1"};
-    int spp = 16, threads = 0;
-    std::string scene = "cornell-smallvcm";
-    cli.add_option("--spp", spp, "samples per pixel per configuration")->capture_default_str();
-    cli.add_option("--threads", threads, "0 = all cores")->capture_default_str();
-    cli.add_option("--scene", scene)->capture_default_str();
+    CLI::App cli{"pathlab-bench: PathLab against SmallVCM and a bare Embree loop on SmallVCM's scene 1"};
+    cli.failure_message(
+        [](const CLI::App*, const CLI::Error& e) { return std::string("pathlab-bench: ") + e.what() + "\n"; });
+    Options o;
+    cli.add_option("--spp", o.spp, "samples per pixel (iterations) per configuration")->capture_default_str();
+    cli.add_option("--threads", o.threads, "0 = all cores")->capture_default_str();
+    cli.add_option("--scene", o.scene)->capture_default_str();
+    cli.add_option("--runs", o.runs, "runs of every configuration (medians, min-max)")->capture_default_str();
+    cli.add_option("--smallvcm", o.smallvcm, "a SmallVCM binary to run in this call");
+    cli.add_flag("--vcm", o.vcm, "also time SmallVCM's vcm per iteration");
+    cli.add_option("--ray-scenes", o.rayScenes, "more scenes for the bare-loop comparison (bpt --rr)");
+    cli.add_option("--equal-time", o.equalTime, "seconds of wall time for the equal-time relMSE (needs --smallvcm)");
+    cli.add_option("--reference", o.reference, "reference image (.exr, .pfm, .hdr); default: SmallVCM bpt converged");
+    cli.add_option("--reference-iterations", o.referenceIterations, "SmallVCM bpt iterations of the default reference")
+        ->capture_default_str();
     CLI11_PARSE(cli, argc, argv);
-
-    const std::vector<Config> configs = {
-        {"bpt --rr", Algorithm::BPT, true, false, 0.375e6},
-        {"bpt --rr, technique images", Algorithm::BPT, true, true, 0.375e6},
-        {"pt --rr", Algorithm::PT, true, false, 1.27e6},
-        {"bpt (no rr)", Algorithm::BPT, false, false, 0},
-        {"bpt (no rr), technique images", Algorithm::BPT, false, true, 0},
-        {"pt (no rr)", Algorithm::PT, false, false, 0},
-    };
-    std::printf("scene %s, 512x512, max length 10, %d spp per row, %s threads\n", scene.c_str(), spp,
-                threads ? std::to_string(threads).c_str() : "all");
-    std::printf("%-32s %10s %12s %12s %10s %14s\n", "configuration", "seconds", "M samples/s", "M rays/s", "peak MB",
-                "vs SmallVCM");
-    std::vector<Result> results;
-    for (const Config& c : configs) {
-        int fd[2];
-        if (pipe(fd) != 0) return 1;
-        pid_t pid = fork();
-        if (pid == 0) {
-            close(fd[0]);
-            Result r = runConfig(c, scene, spp, threads);
-            if (write(fd[1], &r, sizeof r) != sizeof r) _exit(1);
-            _exit(0);
-        }
-        close(fd[1]);
-        Result r;
-        ssize_t n = read(fd[0], &r, sizeof r);
-        close(fd[0]);
-        int status = 0;
-        waitpid(pid, &status, 0);
-        if (n != sizeof r) {
-            std::fprintf(stderr, "pathlab-bench: configuration '%s' failed\n", c.name.c_str());
-            return 1;
-        }
-        results.push_back(r);
-        char ratio[32] = "";
-        if (c.anchor > 0) std::snprintf(ratio, sizeof ratio, "%.2fx", r.samplesPerSecond / c.anchor);
-        std::printf("%-32s %10.2f %12.3f %12.2f %10.0f %14s\n", c.name.c_str(), r.seconds, r.samplesPerSecond * 1e-6,
-                    r.raysPerSecond * 1e-6, r.peakMB, ratio);
+    if (o.runs < 1 || o.runs > 1000) return fail("--runs " + std::to_string(o.runs) + ": must be 1 to 1000");
+    if (o.spp < 1) return fail("--spp " + std::to_string(o.spp) + ": must be at least 1");
+    if (o.equalTime < 0 || o.referenceIterations < 1)
+        return fail("--equal-time and --reference-iterations: must be positive");
+    if (!o.smallvcm.empty()) {
+        if (std::string e = checkSmallVcmBinary(o.smallvcm); !e.empty()) return fail(e);
+    } else if (o.equalTime > 0 || o.vcm) {
+        return fail("--equal-time and --vcm run SmallVCM: give --smallvcm PATH");
     }
-    std::printf("technique images on / off (bpt --rr): %.2f of the throughput (goal: >= 0.5)\n",
-                results[1].samplesPerSecond / results[0].samplesPerSecond);
-    std::printf("peak memory, bpt --rr: %.0f MB (SmallVCM: 250 MB)\n", results[0].peakMB);
+    try {
+        std::error_code ec;
+        o.workDir = (std::filesystem::temp_directory_path() / ("pathlab-bench-" + std::to_string(getpid()))).string();
+        std::filesystem::create_directories(o.workDir);
+        Image reference;
+        if (o.equalTime > 0) reference = loadReference(o);  // read first: a bad file fails before the runs
+        std::printf("scene %s, 512x512, max length 10, %d spp per row, %s threads, %d run(s); medians [min-max]\n",
+                    o.scene.c_str(), o.spp, o.threads ? std::to_string(o.threads).c_str() : "all", o.runs);
+        Samples s;
+        for (int i = 0; i < o.runs; ++i) oneRun(o, s);
+        printThroughput(o, s);
+        printSmallVcm(o, s);
+        printVcm(o, s);
+        printRays(o, s);
+        const std::string k = o.scene + "|" + kRows[0].config.name;
+        std::printf("\ntechnique images on / off (bpt --rr): %.2f of the throughput\n",
+                    s(o.scene + "|" + kRows[1].config.name + " samples/s").median / s(k + " samples/s").median);
+        if (o.equalTime > 0) runEqualTime(o, reference);
+        std::filesystem::remove_all(o.workDir, ec);
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
     return 0;
 }

@@ -39,7 +39,8 @@ public:
     struct Scratch {
         std::vector<PathVertex> light, eye;  // y0 .. y_{nL-1}, z0 .. z_{nE-1}
         double lightPDirect0 = 0.0;          // density of y0 under light sampling from y1
-        uint64_t rays = 0;
+        uint64_t rays = 0;                   // every ray: the walks' closest hits and the connections' visibility
+        uint64_t shadowRays = 0;             // of those, the connections' visibility rays
     };
 
     BidirectionalIntegrator(const Scene& scene, const RenderSettings& settings);

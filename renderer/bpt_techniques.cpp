@@ -165,6 +165,7 @@ void BidirectionalIntegrator::nextEventEstimation(Sampler& rng, int t, Context& 
     else
         c.visible = scene_.unoccluded(z.p, z.n, is.dirToLight);
     ++ctx.sc.rays;
+    ++ctx.sc.shadowRays;
     if (ctx.needDensities) {
         PathDensities& d = c.densities;
         fillDensities(d, 1, t, ctx);
@@ -219,6 +220,7 @@ void BidirectionalIntegrator::connectVertices(int s, int t, Context& ctx) const 
     c.wRecursive = recursiveMis_.connection(pEy, revY, y, pLz, revZ, z);
     c.visible = scene_.visible(z.p, z.n, y.p, y.n);
     ++ctx.sc.rays;
+    ++ctx.sc.shadowRays;
     if (ctx.needDensities) {
         PathDensities& pd = c.densities;
         fillDensities(pd, s, t, ctx);
@@ -307,6 +309,7 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
     else
         c.visible = scene_.visible(y.p, (s == 1 && L0->isDelta()) ? Vec3(0.f) : y.n, z0, Vec3(0.f));
     ++ctx.sc.rays;
+    ++ctx.sc.shadowRays;
     // k = 1 always by the definition; the densities of x0 .. x_s.
     PathDensities& d = c.densities;
     if (ctx.needDensities || s == 1) {

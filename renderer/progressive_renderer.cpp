@@ -21,6 +21,7 @@ void ProgressiveRenderer::reset() {
     film_.reset();
     splats_.clear();
     rays_ = 0;
+    shadowRays_ = 0;
     seconds_ = 0;
 }
 
@@ -40,7 +41,10 @@ void ProgressiveRenderer::renderIteration() {
             }
         });
     });
-    for (auto& sc : scratch) rays_ += sc.rays;
+    for (auto& sc : scratch) {
+        rays_ += sc.rays;
+        shadowRays_ += sc.shadowRays;
+    }
     if (cancel_) {  // the caller resets
         splats_.clear();
         return;

@@ -24,6 +24,7 @@ public:
     Film& film() { return film_; }
     const BidirectionalIntegrator& integrator() const { return integrator_; }
     uint64_t rays() const { return rays_; }
+    uint64_t shadowRays() const { return shadowRays_; }  // of rays(), the connections' visibility rays
     double seconds() const { return seconds_; }
     void reset();
     // Stop request for the iteration in progress (from another thread); the
@@ -40,7 +41,7 @@ private:
     Film film_;
     SplatTiles splats_;  // this iteration's splats, per tile of rows
     std::unique_ptr<tbb::task_arena> arena_;
-    uint64_t rays_ = 0;
+    uint64_t rays_ = 0, shadowRays_ = 0;
     double seconds_ = 0;
     std::atomic<bool> cancel_{false};
 };

@@ -379,6 +379,8 @@ bool Scene::occluded(const Vec3& o, const Vec3& d, float tMin, float tMax) const
     return ray.tfar < 0.f;
 }
 
+RTCSceneTy* Scene::embreeScene() const { return embree_->scene; }
+
 float Scene::rayEpsilon(const Vec3& p) const {
     float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
     return rayEpsilon_ + 4e-7f * m;

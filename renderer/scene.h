@@ -10,6 +10,8 @@
 #include "light.h"
 #include "material.h"
 
+struct RTCSceneTy;  // Embree's scene (RTCScene in embree3/rtcore_geometry.h)
+
 namespace pl {
 
 struct Texture {
@@ -94,6 +96,8 @@ public:
     float lightPickProb(int light) const { return lightPick_[light]; }
     Rgb diffuseAlbedo(const Material& m, const Vec2& uv) const;
     size_t triangleCount() const;
+    // The Embree scene (robust mode) every query above runs on, for a bare ray loop to compare with.
+    RTCSceneTy* embreeScene() const;
 
 private:
     void addMeshLights(Vec3& lo, Vec3& hi);

@@ -1,0 +1,86 @@
+#include "bare_ray_loop.h"
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <chrono>
+#include <stdexcept>
+
+namespace pl::bench {
+
+namespace {
+
+constexpr uint64_t kBlock = 64;  // rays per stream call and per task step
+
+struct Counts {
+    uint64_t closest = 0, shadow = 0, hits = 0, blocked = 0;
+};
+
+// Rays [begin, end) of one kind; ray i is the pool's ray i mod size.
+template <class RayT, class Trace>
+void traceRange(const std::vector<RayT>& pool, uint64_t begin, uint64_t end, bool streams, Trace trace) {
+    RayT block[kBlock];
+    for (uint64_t i = begin; i < end; i += kBlock) {
+        const unsigned n = unsigned(std::min(kBlock, end - i));
+        for (unsigned j = 0; j < n; ++j) block[j] = pool[(i + j) % pool.size()];
+        trace(block, n, streams);
+    }
+}
+
+void traceClosest(RTCScene scene, const RayPool& pool, uint64_t b, uint64_t e, bool streams, Counts& c) {
+    traceRange(pool.closest, b, e, streams, [&](RTCRayHit* rays, unsigned n, bool s) {
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        if (s)
+            rtcIntersect1M(scene, &ctx, rays, n, sizeof(RTCRayHit));
+        else
+            for (unsigned j = 0; j < n; ++j) rtcIntersect1(scene, &ctx, &rays[j]);
+        for (unsigned j = 0; j < n; ++j) c.hits += rays[j].hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        c.closest += n;
+    });
+}
+
+void traceShadow(RTCScene scene, const RayPool& pool, uint64_t b, uint64_t e, bool streams, Counts& c) {
+    traceRange(pool.shadow, b, e, streams, [&](RTCRay* rays, unsigned n, bool s) {
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        if (s)
+            rtcOccluded1M(scene, &ctx, rays, n, sizeof(RTCRay));
+        else
+            for (unsigned j = 0; j < n; ++j) rtcOccluded1(scene, &ctx, &rays[j]);
+        for (unsigned j = 0; j < n; ++j) c.blocked += rays[j].tfar < 0.f;
+        c.shadow += n;
+    });
+}
+
+}  // namespace
+
+BareLoopResult traceBareLoop(RTCScene scene, const RayPool& pool, uint64_t closest, uint64_t shadow, int threads,
+                             bool streams) {
+    if ((closest > 0 && pool.closest.empty()) || (shadow > 0 && pool.shadow.empty()))
+        throw std::invalid_argument("bare ray loop: no recorded rays of a kind to trace");
+    tbb::task_arena arena(threads > 0 ? threads : int(tbb::task_arena::automatic));
+    tbb::combinable<Counts> counts;
+    const uint64_t total = closest + shadow;
+    auto t0 = std::chrono::steady_clock::now();
+    // Rays [0, closest) are closest-hit rays, [closest, total) occlusion rays.
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<uint64_t>(0, total, 16 * kBlock), [&](const auto& r) {
+            Counts& c = counts.local();
+            const uint64_t split = std::clamp(closest, r.begin(), r.end());
+            if (r.begin() < split) traceClosest(scene, pool, r.begin(), split, streams, c);
+            if (split < r.end()) traceShadow(scene, pool, split - closest, r.end() - closest, streams, c);
+        });
+    });
+    BareLoopResult res;
+    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    counts.combine_each([&](const Counts& c) {
+        res.closest += c.closest;
+        res.shadow += c.shadow;
+        res.hits += c.hits;
+        res.blocked += c.blocked;
+    });
+    return res;
+}
+
+}  // namespace pl::bench

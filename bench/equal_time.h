@@ -1,0 +1,27 @@
+// Equal-time error: SmallVCM's BPT and PathLab's BPT (power heuristic, Russian
+// roulette) each render scene 1 for the same wall time; the relMSE of both
+// images against one reference (analysis/error_metrics.h).
+#pragma once
+#include <string>
+#include "renderer/image.h"
+
+namespace pl::bench {
+
+struct EqualTimeResult {
+    double smallvcmSeconds = 0, pathlabSeconds = 0;  // wall time each rendered
+    int pathlabIterations = 0;
+    double relMseSmallVcm = 0, relMsePathLab = 0;
+    // Orientation and scale: the means of both images and the reference, and the
+    // relMSE of PathLab's image against the reference flipped upside down.
+    double meanSmallVcm = 0, meanPathLab = 0, meanReference = 0, relMsePathLabFlipped = 0;
+};
+
+// SmallVCM runs first (its -t is CPU time: `seconds` x `cpus`); PathLab then
+// renders whole iterations until its wall time is closest to SmallVCM's
+// measured wall time. `workDir` receives SmallVCM's image.
+EqualTimeResult equalTime(const std::string& smallvcm, double seconds, int cpus, const Image& reference,
+                          const std::string& workDir, int threads);
+
+double meanValue(const Image& img);
+
+}  // namespace pl::bench

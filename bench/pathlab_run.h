@@ -1,0 +1,31 @@
+// One PathLab configuration of the benchmark, rendered in a child process so
+// that its peak memory is its own; optionally followed (in the same child, on
+// the same Embree scene) by the bare Embree loop over the rays it counted.
+#pragma once
+#include <cstdint>
+#include <string>
+#include "renderer/render_settings.h"
+
+namespace pl::bench {
+
+struct PathLabConfig {
+    std::string name;
+    Algorithm algorithm = Algorithm::BPT;
+    bool russianRoulette = true, techniqueImages = false;
+    bool bareLoop = false;  // also time the bare Embree loop over the same rays
+};
+
+struct PathLabRun {
+    int spp = 0;
+    double seconds = 0, samplesPerSecond = 0, raysPerSecond = 0, peakMB = 0;
+    uint64_t rays = 0, shadowRays = 0;  // the renderer's counts (shadowRays: the connections')
+    // The bare loop over the same counts (0 without it): one ray per call, and 1M streams.
+    uint64_t bareClosest = 0, bareShadow = 0;
+    double bareRaysPerSecond = 0, streamRaysPerSecond = 0;
+};
+
+// Scene `scene` at 512x512, max length 10: one warm-up iteration, then `spp`
+// timed ones. Throws std::runtime_error when the child fails.
+PathLabRun runPathLab(const PathLabConfig& config, const std::string& scene, int spp, int threads);
+
+}  // namespace pl::bench
