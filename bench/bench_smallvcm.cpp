@@ -190,7 +190,6 @@ void printRays(const Options& o, const Samples& s) {
 }
 
 Image loadReference(const Options& o) {
-    if (!o.reference.empty()) return readImage(o.reference);
     const std::string out = o.workDir + "/smallvcm-bpt-reference.hdr";
     std::printf("reference: SmallVCM bpt, %d iterations ...\n", o.referenceIterations);
     std::fflush(stdout);
@@ -224,9 +223,10 @@ void runEqualTime(const Options& o, const Image& reference) {
         std::printf("warning: PathLab's image and the reference differ in scale or orientation\n");
 }
 
-int fail(const std::string& message) {
+// Bad input: exit code 2; a failed run (SmallVCM or a configuration): 1.
+int fail(const std::string& message, int code = 2) {
     std::fprintf(stderr, "pathlab-bench: %s\n", message.c_str());
-    return 1;
+    return code;
 }
 
 }  // namespace
@@ -247,7 +247,11 @@ int main(int argc, char** argv) {
     cli.add_option("--reference", o.reference, "reference image (.exr, .pfm, .hdr); default: SmallVCM bpt converged");
     cli.add_option("--reference-iterations", o.referenceIterations, "SmallVCM bpt iterations of the default reference")
         ->capture_default_str();
-    CLI11_PARSE(cli, argc, argv);
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return cli.exit(e) == 0 ? 0 : 2;
+    }
     if (o.runs < 1 || o.runs > 1000) return fail("--runs " + std::to_string(o.runs) + ": must be 1 to 1000");
     if (o.spp < 1) return fail("--spp " + std::to_string(o.spp) + ": must be at least 1");
     if (o.equalTime < 0 || o.referenceIterations < 1)
@@ -257,12 +261,21 @@ int main(int argc, char** argv) {
     } else if (o.equalTime > 0 || o.vcm) {
         return fail("--equal-time and --vcm run SmallVCM: give --smallvcm PATH");
     }
+    Image reference;
+    if (!o.reference.empty()) {
+        try {
+            reference = readImage(o.reference);
+        } catch (const std::exception& e) {
+            return fail(std::string("--reference ") + e.what());
+        }
+        if (reference.width != 512 || reference.height != 512)
+            return fail("--reference " + o.reference + ": not 512x512");
+    }
     try {
         std::error_code ec;
         o.workDir = (std::filesystem::temp_directory_path() / ("pathlab-bench-" + std::to_string(getpid()))).string();
         std::filesystem::create_directories(o.workDir);
-        Image reference;
-        if (o.equalTime > 0) reference = loadReference(o);  // read first: a bad file fails before the runs
+        if (o.equalTime > 0 && o.reference.empty()) reference = loadReference(o);
         std::printf("scene %s, 512x512, max length 10, %d spp per row, %s threads, %d run(s); medians [min-max]\n",
                     o.scene.c_str(), o.spp, o.threads ? std::to_string(o.threads).c_str() : "all", o.runs);
         Samples s;
@@ -277,7 +290,7 @@ int main(int argc, char** argv) {
         if (o.equalTime > 0) runEqualTime(o, reference);
         std::filesystem::remove_all(o.workDir, ec);
     } catch (const std::exception& e) {
-        return fail(e.what());
+        return fail(e.what(), 1);
     }
     return 0;
 }

@@ -33,6 +33,7 @@ public:
         float ea = scene_.rayEpsilon(c.from), eb = scene_.rayEpsilon(c.to);
         if (!std::isfinite(len) || len <= ea + eb) return;
         pool_.shadow.push_back(makeRay(c.from, d / len, ea, len - eb));
+        pool_.shadowVisible.push_back(c.visible);
     }
     // The walks' rays: x_i -> x_{i+1} on both subpaths.
     void subpaths(const std::vector<PathVertex>& light, const std::vector<PathVertex>& eye) override {

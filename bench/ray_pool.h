@@ -12,8 +12,9 @@
 namespace pl::bench {
 
 struct RayPool {
-    std::vector<RTCRayHit> closest;  // tfar = infinity, as the walks cast them
-    std::vector<RTCRay> shadow;      // segments between two vertices, both ends shortened by rayEpsilon
+    std::vector<RTCRayHit> closest;   // tfar = infinity, as the walks cast them
+    std::vector<RTCRay> shadow;       // segments between two vertices, both ends shortened by rayEpsilon
+    std::vector<bool> shadowVisible;  // per shadow ray: the renderer found the segment unoccluded
 };
 
 // Samples of `settings` at `samples` random pixels (seeded by `seed`).

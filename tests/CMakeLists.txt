@@ -8,10 +8,16 @@ foreach(src ${PATHLAB_TEST_SOURCES})
   if(name MATCHES "^test_viz_" AND NOT TARGET pathlab_viz)
     continue()
   endif()
+  if(name MATCHES "^test_bench_" AND NOT PATHLAB_BENCH)
+    continue()
+  endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE pathlab_scenes pathlab_session pathlab_analysis pathlab_io pathlab_renderer nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   if(name MATCHES "^test_viz_")
     target_link_libraries(${name} PRIVATE pathlab_viz)
+  endif()
+  if(name MATCHES "^test_bench_")
+    target_link_libraries(${name} PRIVATE pathlab_bench)  # bench/, added after tests/
   endif()
   if(name MATCHES "^test_tour")
     target_link_libraries(${name} PRIVATE pathlab_tour PkgConfig::STB)
@@ -32,6 +38,10 @@ endif()
 # Command-line behaviour (exit codes, one-line errors) is tested by a script.
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:pathlab>)
 # `pathlab pixel`: its total is the rendered pixel; replays; bad input.
+# pathlab-bench's bad input: one line, non-zero exit (tests/bench_cli.sh).
+if(PATHLAB_BENCH)
+  add_test(NAME bench_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli.sh $<TARGET_FILE:pathlab-bench>)
+endif()
 add_test(NAME pixel_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_cli.sh $<TARGET_FILE:pathlab>)
 set_tests_properties(pixel_cli PROPERTIES TIMEOUT 600)
 # The stress suite (assets/scenes/stress) in its short mode: exit 1 when a case fails.

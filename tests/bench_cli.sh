@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# pathlab-bench's bad input gets one line on stderr and exit code 2, before any run.
+set -u
+BENCH="$1"
+fail=0
+expect() {  # expect CODE PATTERN -- args...
+    local code="$1" pattern="$2"; shift 3
+    local err rc
+    err=$("$BENCH" "$@" 2>&1 >/dev/null); rc=$?
+    local lines; lines=$(printf '%s' "$err" | grep -c '')
+    if [ "$rc" != "$code" ] || ! printf '%s' "$err" | grep -q -- "$pattern" || [ "$lines" -gt 1 ]; then
+        echo "FAIL: pathlab-bench $* -> rc=$rc (want $code), stderr: $err"; fail=1
+    else
+        echo "ok: pathlab-bench $* -> $rc: $err"
+    fi
+}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+touch "$tmp/not-executable"
+expect 2 "\-\-smallvcm /nonexistent: no such file" -- --smallvcm /nonexistent
+expect 2 "not-executable: not an executable file" -- --smallvcm "$tmp/not-executable"
+expect 2 "\-\-smallvcm $tmp: not an executable file" -- --smallvcm "$tmp"
+expect 2 "\-\-runs 0: must be 1 to 1000" -- --runs 0
+expect 2 "\-\-runs -3: must be 1 to 1000" -- --runs -3
+expect 2 "\-\-runs = abc" -- --runs abc
+expect 2 "\-\-spp 0" -- --spp 0
+expect 2 "give --smallvcm PATH" -- --equal-time 5
+expect 2 "missing.exr" -- --smallvcm /bin/true --equal-time 1 --reference "$tmp/missing.exr"
+exit $fail
