@@ -52,10 +52,13 @@ std::optional<Algorithm> pathlabAlgorithm(const std::string& name) {
 
 struct Options {
     int spp = 16, threads = 0, runs = 1;
-    std::string scene = "cornell-smallvcm", smallvcm, reference, workDir;
+    std::string scene = "cornell-smallvcm", smallvcm, reference, workDir, imageDir;
     std::vector<std::string> rayScenes;
     double equalTime = 0;
-    int referenceIterations = 256;
+    int referenceIterations = 1024;
+    // SmallVCM has a fixed seed: a bpt reference would contain its equal-time run's
+    // own first iterations (correlated errors), so the default reference is its pt.
+    std::string referenceAlgorithm = "pt";
     bool vcm = false;
 };
 
@@ -190,10 +193,10 @@ void printRays(const Options& o, const Samples& s) {
 }
 
 Image loadReference(const Options& o) {
-    const std::string out = o.workDir + "/smallvcm-bpt-reference.hdr";
-    std::printf("reference: SmallVCM bpt, %d iterations ...\n", o.referenceIterations);
+    const std::string out = o.workDir + "/smallvcm-reference.hdr";
+    std::printf("reference: SmallVCM %s, %d iterations ...\n", o.referenceAlgorithm.c_str(), o.referenceIterations);
     std::fflush(stdout);
-    runSmallVcm(o.smallvcm, "bpt", o.referenceIterations, 0, out);
+    runSmallVcm(o.smallvcm, o.referenceAlgorithm, o.referenceIterations, 0, out);
     return readImage(out);
 }
 
@@ -201,7 +204,8 @@ void runEqualTime(const Options& o, const Image& reference) {
     std::vector<double> ours, theirs, ratio, tOurs, tTheirs;
     EqualTimeResult last;
     for (int i = 0; i < o.runs; ++i) {
-        last = equalTime(o.smallvcm, o.equalTime, int(sysconf(_SC_NPROCESSORS_ONLN)), reference, o.workDir, o.threads);
+        last = equalTime(o.smallvcm, o.equalTime, int(sysconf(_SC_NPROCESSORS_ONLN)), reference, o.workDir, o.threads,
+                         o.imageDir);
         ours.push_back(last.relMsePathLab);
         theirs.push_back(last.relMseSmallVcm);
         ratio.push_back(last.relMsePathLab / last.relMseSmallVcm);
@@ -209,7 +213,10 @@ void runEqualTime(const Options& o, const Image& reference) {
         tTheirs.push_back(last.smallvcmSeconds);
     }
     std::printf("\nequal time (reference: %s): SmallVCM bpt %s s wall, PathLab bpt --rr (power) %s s\n",
-                o.reference.empty() ? "SmallVCM bpt's converged image" : o.reference.c_str(),
+                o.reference.empty() ? ("SmallVCM " + o.referenceAlgorithm + ", " +
+                                       std::to_string(o.referenceIterations) + " iterations")
+                                          .c_str()
+                                    : o.reference.c_str(),
                 cell(runStats(tTheirs), "%.1f", o.runs).c_str(), cell(runStats(tOurs), "%.1f", o.runs).c_str());
     std::printf("relMSE: PathLab %s, SmallVCM %s, PathLab / SmallVCM %s\n",
                 cell(runStats(ours), "%.4f", o.runs).c_str(), cell(runStats(theirs), "%.4f", o.runs).c_str(),
@@ -221,6 +228,20 @@ void runEqualTime(const Options& o, const Image& reference) {
     const double scale = last.meanPathLab / last.meanReference;
     if (scale < 0.95 || scale > 1.05 || last.relMsePathLabFlipped < last.relMsePathLab)
         std::printf("warning: PathLab's image and the reference differ in scale or orientation\n");
+}
+
+void throughput(const Options& o) {
+    std::printf("scene %s, 512x512, max length 10, %d spp per row, %s threads, %d run(s); medians [min-max]\n",
+                o.scene.c_str(), o.spp, o.threads ? std::to_string(o.threads).c_str() : "all", o.runs);
+    Samples s;
+    for (int i = 0; i < o.runs; ++i) oneRun(o, s);
+    printThroughput(o, s);
+    printSmallVcm(o, s);
+    printVcm(o, s);
+    printRays(o, s);
+    const std::string on = o.scene + "|" + kRows[1].config.name, off = o.scene + "|" + kRows[0].config.name;
+    std::printf("\ntechnique images on / off (bpt --rr): %.2f of the throughput\n",
+                s(on + " samples/s").median / s(off + " samples/s").median);
 }
 
 // Bad input: exit code 2; a failed run (SmallVCM or a configuration): 1.
@@ -243,9 +264,15 @@ int main(int argc, char** argv) {
     cli.add_option("--smallvcm", o.smallvcm, "a SmallVCM binary to run in this call");
     cli.add_flag("--vcm", o.vcm, "also time SmallVCM's vcm per iteration");
     cli.add_option("--ray-scenes", o.rayScenes, "more scenes for the bare-loop comparison (bpt --rr)");
-    cli.add_option("--equal-time", o.equalTime, "seconds of wall time for the equal-time relMSE (needs --smallvcm)");
-    cli.add_option("--reference", o.reference, "reference image (.exr, .pfm, .hdr); default: SmallVCM bpt converged");
-    cli.add_option("--reference-iterations", o.referenceIterations, "SmallVCM bpt iterations of the default reference")
+    cli.add_option(
+        "--equal-time", o.equalTime,
+        "instead of the throughput table: the relMSE of both BPTs after this many seconds (needs --smallvcm)");
+    cli.add_option("--images", o.imageDir, "equal time: write both images and the reference as PNG here");
+    cli.add_option("--reference", o.reference, "reference image (.exr, .pfm, .hdr); default: SmallVCM renders one");
+    cli.add_option("--reference-iterations", o.referenceIterations, "iterations of SmallVCM's reference")
+        ->capture_default_str();
+    cli.add_option("--reference-algorithm", o.referenceAlgorithm, "SmallVCM's algorithm for the reference")
+        ->check(CLI::IsMember({"pt", "bpt", "vcm"}))
         ->capture_default_str();
     try {
         cli.parse(argc, argv);
@@ -275,19 +302,12 @@ int main(int argc, char** argv) {
         std::error_code ec;
         o.workDir = (std::filesystem::temp_directory_path() / ("pathlab-bench-" + std::to_string(getpid()))).string();
         std::filesystem::create_directories(o.workDir);
-        if (o.equalTime > 0 && o.reference.empty()) reference = loadReference(o);
-        std::printf("scene %s, 512x512, max length 10, %d spp per row, %s threads, %d run(s); medians [min-max]\n",
-                    o.scene.c_str(), o.spp, o.threads ? std::to_string(o.threads).c_str() : "all", o.runs);
-        Samples s;
-        for (int i = 0; i < o.runs; ++i) oneRun(o, s);
-        printThroughput(o, s);
-        printSmallVcm(o, s);
-        printVcm(o, s);
-        printRays(o, s);
-        const std::string k = o.scene + "|" + kRows[0].config.name;
-        std::printf("\ntechnique images on / off (bpt --rr): %.2f of the throughput\n",
-                    s(o.scene + "|" + kRows[1].config.name + " samples/s").median / s(k + " samples/s").median);
-        if (o.equalTime > 0) runEqualTime(o, reference);
+        if (o.equalTime > 0) {  // its own mode: the equal-time error only
+            if (o.reference.empty()) reference = loadReference(o);
+            runEqualTime(o, reference);
+        } else {
+            throughput(o);
+        }
         std::filesystem::remove_all(o.workDir, ec);
     } catch (const std::exception& e) {
         return fail(e.what(), 1);

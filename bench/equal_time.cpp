@@ -46,7 +46,7 @@ double meanValue(const Image& img) {
 }
 
 EqualTimeResult equalTime(const std::string& smallvcm, double seconds, int cpus, const Image& reference,
-                          const std::string& workDir, int threads) {
+                          const std::string& workDir, int threads, const std::string& imageDir) {
     EqualTimeResult res;
     const std::string out = workDir + "/smallvcm-bpt-equal-time.hdr";
     res.smallvcmSeconds = runSmallVcm(smallvcm, "bpt", 0, seconds * cpus, out).wallSeconds;
@@ -58,6 +58,11 @@ EqualTimeResult equalTime(const std::string& smallvcm, double seconds, int cpus,
     res.meanSmallVcm = meanValue(theirs);
     res.meanPathLab = meanValue(ours);
     res.meanReference = meanValue(reference);
+    if (!imageDir.empty()) {
+        writeImage(imageDir + "/equal-time-pathlab.png", ours);
+        writeImage(imageDir + "/equal-time-smallvcm.png", theirs);
+        writeImage(imageDir + "/equal-time-reference.png", reference);
+    }
     return res;
 }
 

@@ -18,9 +18,10 @@ struct EqualTimeResult {
 
 // SmallVCM runs first (its -t is CPU time: `seconds` x `cpus`); PathLab then
 // renders whole iterations until its wall time is closest to SmallVCM's
-// measured wall time. `workDir` receives SmallVCM's image.
+// measured wall time. `workDir` receives SmallVCM's image; `imageDir` (if not
+// empty) PNGs of both images and the reference.
 EqualTimeResult equalTime(const std::string& smallvcm, double seconds, int cpus, const Image& reference,
-                          const std::string& workDir, int threads);
+                          const std::string& workDir, int threads, const std::string& imageDir = "");
 
 double meanValue(const Image& img);
 
