@@ -83,6 +83,7 @@ struct Samples {
 
 void smallvcmRun(const Options& o, const std::string& algo, Samples& s) {
     const std::string out = o.workDir + "/smallvcm-" + algo + ".hdr";
+    std::fprintf(stderr, "pathlab-bench: smallvcm %s ...\n", algo.c_str());  // progress
     SmallVcmRun r = runSmallVcm(o.smallvcm, algo, o.spp, 0, out);
     s.v["smallvcm " + algo + " samples/s"].push_back(double(o.spp) * 512 * 512 / r.wallSeconds * 1e-6);
     s.v["smallvcm " + algo + " s/iteration"].push_back(r.wallSeconds / o.spp);
@@ -90,6 +91,7 @@ void smallvcmRun(const Options& o, const std::string& algo, Samples& s) {
 }
 
 void pathlabRow(const Options& o, const Row& row, const std::string& scene, Samples& s) {
+    std::fprintf(stderr, "pathlab-bench: %s, %s ...\n", scene.c_str(), row.config.name.c_str());  // progress
     PathLabRun r = runPathLab(row.config, scene, o.spp, o.threads);
     const std::string k = scene + "|" + row.config.name;
     s.v[k + " seconds"].push_back(r.seconds);
