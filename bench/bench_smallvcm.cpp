@@ -23,7 +23,7 @@ using namespace pl::bench;
 
 namespace {
 
-// SmallVCM on this project's 2-core machine, from `pathlab-bench --runs 3 --smallvcm` (medians).
+// SmallVCM on this project's 2-core machine in a quiet run (BPT: 16 spp in 11.2 s of wall time).
 constexpr const char* kStoredDate = "2026-12-16";
 const std::map<std::string, double> kStoredSamplesPerSecond = {{"bpt", 0.375}, {"pt", 1.27}};  // M samples/s
 constexpr double kStoredVcmSecondsPerIteration = 0;                                            // not stored
