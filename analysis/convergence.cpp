@@ -9,7 +9,12 @@ namespace pl {
 namespace {
 bool startsWithAlgorithm(const std::string& item) {
     auto head = item.substr(0, item.find(':'));
-    return head == "pt" || head == "lt" || head == "bpt";
+    return head == "pt" || head == "lt" || head == "bpt" || head == "ppm" || head == "bpm" || head == "vcm";
+}
+Algorithm algorithmFromName(const std::string& head) {
+    for (Algorithm a : {Algorithm::PT, Algorithm::LT, Algorithm::PPM, Algorithm::BPM, Algorithm::VCM})
+        if (head == algorithmName(a)) return a;
+    return Algorithm::BPT;
 }
 std::string trim(const std::string& s) {
     size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
@@ -27,8 +32,9 @@ std::vector<ConvergenceConfig> parseConfigurations(const std::string& list, cons
         if (piece.empty()) continue;
         if (startsWithAlgorithm(piece) || items.empty() || items.back().find("mask=") == std::string::npos) {
             if (!startsWithAlgorithm(piece))
-                throw std::invalid_argument("--algos: '" + piece +
-                                            "' is not pt, lt or bpt[:balance|power|uniform|rr|explicit|mask=...]");
+                throw std::invalid_argument(
+                    "--algos: '" + piece +
+                    "' is not pt, lt, bpt, ppm, bpm or vcm[:balance|power|uniform|rr|explicit|mask=...]");
             items.push_back(piece);
         } else {
             items.back() += "," + piece;
@@ -42,7 +48,7 @@ std::vector<ConvergenceConfig> parseConfigurations(const std::string& list, cons
         c.settings = base;
         c.settings.techniques = "all";
         std::string head = item.substr(0, item.find(':'));
-        c.settings.algorithm = head == "pt" ? Algorithm::PT : head == "lt" ? Algorithm::LT : Algorithm::BPT;
+        c.settings.algorithm = algorithmFromName(head);
         std::string rest = item.size() > head.size() ? item.substr(head.size() + 1) : "";
         if (item.size() > head.size() && rest.empty())
             throw std::invalid_argument("--algos: nothing after ':' in '" + item + "'");

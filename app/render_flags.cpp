@@ -9,7 +9,15 @@ void addRenderFlags(CLI::App& c, RenderFlags& f) {
     RenderOptions& o = f.options;
     c.add_option("--scene", o.scene, "built-in scene name or .gltf/.glb file")->capture_default_str();
     c.add_option("--camera", o.camera, "glTF scenes: name of the camera (or its node) to render from");
-    c.add_option("--algo", f.algo, "pt | lt | bpt")->check(CLI::IsMember({"pt", "lt", "bpt"}))->capture_default_str();
+    c.add_option("--algo", f.algo, "pt | lt | bpt | ppm | bpm | vcm")
+        ->check(CLI::IsMember({"pt", "lt", "bpt", "ppm", "bpm", "vcm"}))
+        ->capture_default_str();
+    c.add_option("--radius", o.settings.mergeRadius, "ppm/bpm/vcm: initial merge radius r_0 (0: 0.003 x scene radius)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    c.add_option("--alpha", o.settings.mergeAlpha, "ppm/bpm/vcm: radius reduction, r_i = r_0 i^((alpha-1)/2)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
     c.add_option("--mis", f.mis, "balance | power | uniform")
         ->check(CLI::IsMember({"balance", "power", "uniform"}))
         ->capture_default_str();
@@ -35,8 +43,9 @@ void addNoDefaultLightFlag(CLI::App& c, RenderOptions& o) {
 }
 
 RenderOptions resolveRenderFlags(const RenderFlags& f) {
-    const std::map<std::string, Algorithm> algorithms{
-        {"pt", Algorithm::PT}, {"lt", Algorithm::LT}, {"bpt", Algorithm::BPT}};
+    const std::map<std::string, Algorithm> algorithms{{"pt", Algorithm::PT},   {"lt", Algorithm::LT},
+                                                      {"bpt", Algorithm::BPT}, {"ppm", Algorithm::PPM},
+                                                      {"bpm", Algorithm::BPM}, {"vcm", Algorithm::VCM}};
     const std::map<std::string, MisHeuristic> heuristics{
         {"balance", MisHeuristic::Balance}, {"power", MisHeuristic::Power}, {"uniform", MisHeuristic::Uniform}};
     RenderOptions o = f.options;

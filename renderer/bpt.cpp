@@ -3,6 +3,7 @@
 #include <limits>
 #include "path_recorder.h"
 #include "random_walk.h"
+#include "vertex_merging.h"
 
 namespace pl {
 
@@ -16,7 +17,7 @@ BidirectionalIntegrator::BidirectionalIntegrator(const Scene& scene, const Rende
                     double(scene.camera.width()) * scene.camera.height()) {
     // The recursive weights know three technique sets: all of BPT, PT's and LT's.
     const bool userAll = TechniqueMask::parse(settings.techniques, settings.maxLength).isAll();
-    recursive_ = userAll && !settings.explicitMis;
+    recursive_ = userAll && !settings.explicitMis && !usesMerging(settings.algorithm);
     classifier_ = PathClassifier(scene.materials);
     hasPathFilter_ = !settings.paths.empty();
     if (hasPathFilter_) pathFilter_ = PathExpression::parse(settings.paths);  // throws std::invalid_argument
@@ -52,6 +53,7 @@ void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, Contr
         const Vec2 u = connRng.next2D();  // drawn even when y_{s-1} cannot connect
         splatToCamera(s, u.x, u.y, ctx);
     }
+    if (merging_) merging_->merge(px, py, sc.eye, sink);
     if (observer) observer->subpaths(sc.light, sc.eye);
 }
 
@@ -173,7 +175,9 @@ void BidirectionalIntegrator::walkFromEye(Sampler& rng, Context& ctx) const {
 // the film, and every number to the observer.
 void BidirectionalIntegrator::combine(TechniqueSample& c, Context& ctx) const {
     double wExplicit = -1.0;
-    if (c.haveDensities) wExplicit = explicitWeight(c.densities, c.st.s, mis_, plan_);
+    if (c.haveDensities)
+        wExplicit = merging_ ? merging_->weights().connection(c.densities, c.st.s)
+                             : explicitWeight(c.densities, c.st.s, mis_, plan_);
     double w = c.wRecursive >= 0.0 && recursive_ ? c.wRecursive : wExplicit;
     if (!c.visible) w = 0.0;
     if (hasPathFilter_) c.inClass = classifier_.matches(pathFilter_, c.st, ctx.sc.light, ctx.sc.eye);

@@ -33,6 +33,8 @@
 
 namespace pl {
 
+class VertexMerging;
+
 class BidirectionalIntegrator {
 public:
     // Per-thread working memory.
@@ -52,6 +54,9 @@ public:
     // Only paths of this class reach the film (RenderSettings::paths), or null.
     const PathExpression* pathFilter() const { return hasPathFilter_ ? &pathFilter_ : nullptr; }
     const PathClassifier& classifier() const { return classifier_; }
+    // Vertex merging (PPM, BPM, VCM): merges at the eye vertices and its MIS
+    // weights for the connections; null: none (vertex_merging.h).
+    void setMerging(const VertexMerging* merging) { merging_ = merging; }
 
     // Sample `sampleIndex` of pixel (x, y): one light and one eye subpath and
     // every active technique. `record` (optional) receives every number used.
@@ -101,6 +106,7 @@ private:
     PathClassifier classifier_;
     PathExpression pathFilter_;
     bool hasPathFilter_ = false;
+    const VertexMerging* merging_ = nullptr;
 };
 
 }  // namespace pl

@@ -13,6 +13,7 @@ struct Contribution {
     Rgb unweighted{0.f};  // f / p
     float weight = 0.f;   // w
     bool splat = false;   // t <= 1: lands on another pixel than the sample's own
+    bool merge = false;   // a vertex merge of y_{s-1} and z_{t-1} (k = s + t - 2, vertex_merging.h)
 };
 
 class ContributionSink {

@@ -13,7 +13,13 @@ ProgressiveRenderer::ProgressiveRenderer(const Scene& scene, const RenderSetting
       integrator_(scene, settings),
       film_(scene.camera.width(), scene.camera.height(), &integrator_.plan(), techniqueImages),
       splats_(scene.camera.height()),
-      arena_(std::make_unique<tbb::task_arena>(threads > 0 ? threads : int(tbb::task_arena::automatic))) {}
+      arena_(std::make_unique<tbb::task_arena>(threads > 0 ? threads : int(tbb::task_arena::automatic))) {
+    if (usesMerging(settings.algorithm)) {
+        merging_ = std::make_unique<VertexMerging>(scene, settings, integrator_.plan(),
+                                                   double(scene.camera.width()) * scene.camera.height());
+        integrator_.setMerging(merging_.get());
+    }
+}
 
 ProgressiveRenderer::~ProgressiveRenderer() = default;
 
@@ -30,6 +36,7 @@ void ProgressiveRenderer::renderIteration() {
     const uint64_t sampleIndex = film_.iterations();
     tbb::enumerable_thread_specific<BidirectionalIntegrator::Scratch> scratch;
     cancel_ = false;
+    if (merging_) rays_ += merging_->prepare(sampleIndex, *arena_);  // the light subpaths first
     arena_->execute([&] {
         tbb::parallel_for(0, splats_.count(), [&](int tile) {
             auto& sc = scratch.local();

@@ -9,6 +9,7 @@
 #include "bpt.h"
 #include "film.h"
 #include "splat_tiles.h"
+#include "vertex_merging.h"
 
 #include <tbb/task_arena.h>
 
@@ -23,6 +24,7 @@ public:
     const Film& film() const { return film_; }
     Film& film() { return film_; }
     const BidirectionalIntegrator& integrator() const { return integrator_; }
+    const VertexMerging* merging() const { return merging_.get(); }  // PPM, BPM, VCM; else null
     uint64_t rays() const { return rays_; }
     double seconds() const { return seconds_; }
     void reset();
@@ -37,6 +39,7 @@ public:
 private:
     const Scene& scene_;
     BidirectionalIntegrator integrator_;
+    std::unique_ptr<VertexMerging> merging_;  // the light vertices of the iteration (PPM, BPM, VCM)
     Film film_;
     SplatTiles splats_;  // this iteration's splats, per tile of rows
     std::unique_ptr<tbb::task_arena> arena_;

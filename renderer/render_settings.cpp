@@ -7,6 +7,9 @@ const char* algorithmName(Algorithm a) {
     case Algorithm::PT: return "pt";
     case Algorithm::LT: return "lt";
     case Algorithm::BPT: return "bpt";
+    case Algorithm::PPM: return "ppm";
+    case Algorithm::BPM: return "bpm";
+    case Algorithm::VCM: return "vcm";
     }
     return "?";
 }
@@ -19,7 +22,8 @@ TechniqueMask techniqueMask(const RenderSettings& st) {
         for (int s = 0; s <= k + 1; ++s) {
             int t = k + 1 - s;
             bool inAlgo = st.algorithm == Algorithm::BPT || (st.algorithm == Algorithm::PT && s <= 1 && t >= 2) ||
-                          (st.algorithm == Algorithm::LT && t <= 1);
+                          (st.algorithm == Algorithm::LT && t <= 1) || st.algorithm == Algorithm::VCM ||
+                          ((st.algorithm == Algorithm::PPM || st.algorithm == Algorithm::BPM) && s == 0);
             if (!inAlgo) m.set(s, t, false);
         }
     return m;

@@ -12,8 +12,12 @@ namespace pl {
 
 // Path tracing and light tracing are BPT with fewer techniques:
 // PT = {s <= 1, t >= 2}, LT = {t <= 1}.
-enum class Algorithm { PT, LT, BPT };
+// Vertex merging (vertex_merging.h) adds merges of eye and light vertices:
+// PPM merges at the first non-specular eye vertex only, BPM at every eye
+// vertex (MIS among the merges), VCM is BPT plus BPM with MIS over both.
+enum class Algorithm { PT, LT, BPT, PPM, BPM, VCM };
 const char* algorithmName(Algorithm a);
+inline bool usesMerging(Algorithm a) { return a == Algorithm::PPM || a == Algorithm::BPM || a == Algorithm::VCM; }
 
 struct RenderSettings {
     Algorithm algorithm = Algorithm::BPT;
@@ -24,7 +28,9 @@ struct RenderSettings {
     std::string techniques = "all";  // TechniqueMask::parse syntax, intersected with the algorithm's set
     bool explicitMis = false;        // use the explicit weights even when the recursive ones apply
     SamplerKind sampler = SamplerKind::Independent;  // where the random numbers come from (sampler.h)
-    std::string paths;  // light path expression (path_expression.h): only these paths; empty: all
+    std::string paths;         // light path expression (path_expression.h): only these paths; empty: all
+    double mergeRadius = 0.0;  // vertex merging: initial radius r_0 (0: merge_radius.h's default)
+    double mergeAlpha = 0.75;  // vertex merging: radius reduction, r_i = r_0 i^((alpha - 1) / 2)
 };
 
 // The techniques the algorithm uses, intersected with the user's list.

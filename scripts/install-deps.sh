@@ -4,7 +4,7 @@ set -euo pipefail
 PKGS=(
   build-essential cmake ninja-build pkg-config git
   libembree-dev libtbb-dev libglm-dev
-  libtinygltf-dev nlohmann-json3-dev libtinyexr-dev libstb-dev
+  libtinygltf-dev nlohmann-json3-dev libtinyexr-dev libstb-dev libnanoflann-dev
   libcli11-dev libgtest-dev libbenchmark-dev
   libglfw3-dev libimgui-dev libepoxy-dev libgl-dev libegl-dev libegl1-mesa-dev
   libosmesa6-dev libgl1-mesa-dri libgbm-dev xvfb xauth xdotool

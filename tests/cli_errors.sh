@@ -46,7 +46,7 @@ expect 2 "no camera named 'nope'" -- render --scene cornell --camera nope --spp 
 expect 2 "applies to glTF scenes only" -- render --scene furnace --camera x --spp 1
 # Error against time and the stress suite.
 expect 2 "has no closed form" -- converge --scene cornell-smallvcm-diffuse --time 1 --out "$tmp/c"
-expect 2 "is not pt, lt or bpt" -- converge --scene furnace --algos pt,foo --time 1 --out "$tmp/c"
+expect 2 "is not pt, lt, bpt, ppm, bpm or vcm" -- converge --scene furnace --algos pt,foo --time 1 --out "$tmp/c"
 expect 2 "unknown option 'fancy'" -- converge --scene furnace --algos bpt:fancy --time 1 --out "$tmp/c"
 expect 2 "give --time" -- converge --scene furnace --out "$tmp/c"
 expect 2 "missing.exr: no such file" -- converge --scene furnace --reference "$tmp/missing.exr" --time 1 --out "$tmp/c"

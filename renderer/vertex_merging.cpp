@@ -1,0 +1,133 @@
+#include "vertex_merging.h"
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+namespace pl {
+
+namespace {
+constexpr int kRowsPerTile = 4;
+
+// A solid-angle density at `from` towards the stored vertex v as an area density of v.
+double toAreaAt(double pdfW, const Vec3& from, const StoredLightVertex& v) {
+    if (v.infinite) return pdfW;
+    const Vec3 d = v.p - from;
+    const double dist2 = glm::dot(d, d);
+    return pdfW * std::abs(glm::dot(v.n, d)) / (dist2 * std::sqrt(dist2));
+}
+}  // namespace
+
+VertexMerging::VertexMerging(const Scene& scene, const RenderSettings& settings, const TechniquePlan& plan,
+                             double lightPaths)
+    : scene_(scene),
+      settings_(settings),
+      plan_(plan),
+      lightPaths_(lightPaths),
+      // Merges need s <= K light vertices (t >= 2 eye vertices, k = s + t - 2 <= K).
+      tracer_(scene, settings, settings.maxLength, lightPaths),
+      weights_(MisConfig{settings.heuristic}, settings.algorithm, plan),
+      schedule_(mergeRadius(settings, scene.bounds())) {}
+
+uint64_t VertexMerging::prepare(uint64_t sampleIndex, tbb::task_arena& arena) {
+    const int w = scene_.camera.width(), h = scene_.camera.height();
+    const int tiles = (h + kRowsPerTile - 1) / kRowsPerTile;
+    chunks_.resize(size_t(tiles));
+    tbb::enumerable_thread_specific<LightSubpath> subpaths;
+    tbb::enumerable_thread_specific<uint64_t> rays(0);
+    arena.execute([&] {
+        tbb::parallel_for(0, tiles, [&](int tile) {
+            LightSubpath& sp = subpaths.local();
+            LightVertexChunk& chunk = chunks_[size_t(tile)];
+            chunk.clear();
+            for (int y = tile * kRowsPerTile; y < std::min(h, (tile + 1) * kRowsPerTile); ++y)
+                for (int x = 0; x < w; ++x) {
+                    rays.local() += tracer_.trace(uint64_t(y) * w + x, sampleIndex, sp);
+                    if (!sp.y.empty()) chunk.add(sp, settings_.russianRoulette);
+                }
+        });
+    });
+    uint64_t traced = 0;
+    for (uint64_t r : rays) traced += r;
+    store_.build(chunks_);
+    // r_i for iteration i = sampleIndex + 1; eta = pi r^2 N_L (Georgiev et al. 2012, eq. 15).
+    radius_ = schedule_.at(sampleIndex + 1);
+    weights_.setEta(kPi * radius_ * radius_ * lightPaths_);
+    return traced;
+}
+
+void VertexMerging::merge(int px, int py, const std::vector<PathVertex>& eye, ContributionSink& sink) const {
+    const int nE = int(eye.size()), K = settings_.maxLength;
+    std::vector<uint32_t> found;
+    PathDensities d;
+    for (int t = 2; t <= nE && t <= K; ++t) {  // k = s + t - 2 >= t - 1 + 1
+        const PathVertex& z = eye[size_t(t - 1)];
+        if (z.kind != VertexKind::Surface || z.delta || !z.bsdf.valid()) continue;
+        store_.query(z.p, float(radius_), found);
+        mergeAt(px, py, eye, t, found, d, sink);
+        if (settings_.algorithm == Algorithm::PPM) break;  // PPM merges once, at the first non-specular vertex
+    }
+}
+
+// Every light vertex y found near z = z_{t-1}: f/p = beta(z) fs(z) beta(y) / (pi r^2 N_L), its weight, the film.
+void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, int t,
+                            const std::vector<uint32_t>& found, PathDensities& d, ContributionSink& sink) const {
+    const PathVertex& z = eye[size_t(t - 1)];
+    const float norm = float(1.0 / weights_.eta());
+    for (uint32_t i : found) {
+        const StoredLightVertex& y = store_.vertex(i);
+        const int s = y.depth + 1, k = s + t - 2;
+        if (k > settings_.maxLength) continue;
+        const BsdfEval ez = z.bsdf.evaluate(y.wi);
+        if (isBlack(ez.f)) continue;
+        Contribution c;
+        c.st = {s, t};
+        c.merge = true;
+        c.x = px;
+        c.y = py;
+        c.unweighted = z.beta * ez.f * y.beta * norm;
+        if (isBlack(c.unweighted)) continue;
+        fillMergeDensities(d, i, eye, t, ez);
+        c.weight = float(weights_.merge(d, s - 1));
+        c.weighted = c.unweighted * c.weight;
+        sink.add(c);
+    }
+}
+
+void VertexMerging::fillMergeDensities(PathDensities& d, uint32_t lightVertex, const std::vector<PathVertex>& eye,
+                                       int t, const BsdfEval& ez) const {
+    const StoredLightVertex& y = store_.vertex(lightVertex);
+    const StoredLightPath& path = store_.path(y.path);
+    const int j = y.depth, k = j + t - 1;
+    const PathVertex& z = eye[size_t(t - 1)];
+    d.pL.resize(size_t(k) + 1);
+    d.pE.resize(size_t(k) + 1);
+    d.delta.resize(size_t(k) + 1);
+    for (int i = 0; i < j; ++i) {  // the light prefix y0 .. y_{j-1}
+        const StoredLightVertex& v = store_.vertex(path.first + uint32_t(i));
+        d.pL[i] = v.pdfFwd;
+        d.pE[i] = v.pdfRev;
+        d.delta[i] = v.delta;
+    }
+    // y_{j-1} sampled from the merge point on the eye side (z's BSDF, y's geometry).
+    const float cz = settings_.russianRoulette ? z.bsdf.continuationProb() : 1.f;
+    const StoredLightVertex& yp = store_.vertex(path.first + uint32_t(j - 1));
+    d.pE[j - 1] = (j == 1 && path.deltaLight) ? 0.0 : toAreaAt(double(ez.pdfFwd) * cz, y.p, yp);
+    d.pL[j] = y.pdfFwd;
+    d.pE[j] = z.pdfFwd;
+    d.delta[j] = 0;
+    for (int i = j + 1; i <= k; ++i) {  // the eye suffix z_{t-2} .. z0
+        const PathVertex& e = eye[size_t(k - i)];
+        d.pE[i] = e.pdfFwd;
+        d.pL[i] = e.pdfRev;
+        d.delta[i] = e.delta;
+    }
+    // z_{t-2} sampled from the merge point on the light side (z's BSDF, y's Russian roulette).
+    const PathVertex& zp = eye[size_t(t - 2)];
+    const bool pinhole = zp.kind == VertexKind::Camera && scene_.camera.isPinhole();
+    d.pL[j + 1] = pinhole ? 0.0 : double(toArea(ez.pdfRev * y.continuation, z.p, zp));
+    d.delta[0] = 0;
+    d.pDirect0 = path.pDirect0;
+    d.lightPaths = lightPaths_;
+    d.lightDirectional = path.directional;
+}
+
+}  // namespace pl
