@@ -143,7 +143,8 @@ private:
 void BidirectionalIntegrator::walkFromEye(Sampler& rng, Context& ctx) const {
     std::vector<PathVertex>& z = ctx.sc.eye;
     z.clear();
-    const int nE = plan_.maxEyeVertices();
+    // Merges need eye subpaths of up to K vertices, whatever the connections need.
+    const int nE = merging_ ? std::max(plan_.maxEyeVertices(), settings_.maxLength) : plan_.maxEyeVertices();
     z.reserve(size_t(nE) + 1);  // references to earlier vertices stay valid
     if (nE == 0) return;
     // z0: a point on the lens, and a direction through the pixel.

@@ -39,7 +39,7 @@ void checkPath(const VcmWeights& w, const PathDensities& d, const char* what) {
 }
 
 // Renders a few samples with merging and checks every connection and merge path.
-int checkAlgorithm(Algorithm a, MisHeuristic h, bool rr, double radiusFactor) {
+int checkAlgorithm(Algorithm a, MisHeuristic h, bool rr, double radiusFactor, int* merges = nullptr) {
     Scene scene = scenes::loadScene("cornell-smallvcm-diffuse", kW, kH);
     RenderSettings st;
     st.algorithm = a;
@@ -81,6 +81,7 @@ int checkAlgorithm(Algorithm a, MisHeuristic h, bool rr, double radiusFactor) {
                     PathDensities d;
                     merging.fillMergeDensities(d, i, cap.eye, t, ez);
                     checkPath(merging.weights(), d, "merge");
+                    if (merges) ++*merges;
                     // p_merge(j) = eta pL[j] p_conn(j) for j >= 2.
                     bool okM, okC;
                     const int j = y.depth;
@@ -103,7 +104,9 @@ class VcmMis : public ::testing::TestWithParam<std::tuple<Algorithm, MisHeuristi
 
 TEST_P(VcmMis, WeightsOfConnectionsAndMergesSumToOne) {
     auto [a, h] = GetParam();
-    EXPECT_GT(checkAlgorithm(a, h, false, 0.05), 100);
+    int merges = 0;
+    EXPECT_GT(checkAlgorithm(a, h, false, 0.05, &merges), 100);
+    EXPECT_GT(merges, 20);
 }
 
 TEST_P(VcmMis, WithRussianRoulette) {
