@@ -3,15 +3,14 @@
 // state-change functions: loadScene, applySettings, selectPixel, loadStateFile, ...
 #include "gui_actions.h"
 #include "gui_app.h"
+#include "parse_values.h"
 #include "viz/technique_grid.h"
 
 namespace pl::app {
 
 namespace {
 
-Algorithm algorithmFrom(const std::string& s) {
-    return s == "pt" ? Algorithm::PT : s == "lt" ? Algorithm::LT : Algorithm::BPT;
-}
+Algorithm algorithmFrom(const std::string& s) { return algorithmNames().at(s); }
 
 MisHeuristic heuristicFrom(const std::string& s) {
     return s == "balance" ? MisHeuristic::Balance : s == "power" ? MisHeuristic::Power : MisHeuristic::Uniform;

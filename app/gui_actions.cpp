@@ -82,7 +82,7 @@ void readArgument(GuiAction& a, const ArgumentReader& r) {
     case Kind::LoadState:
     case Kind::SaveState:
     case Kind::Screenshot: a.text = r.text(); break;
-    case Kind::Algorithm: a.text = r.oneOf({"pt", "lt", "bpt"}); break;
+    case Kind::Algorithm: a.text = r.oneOf({"pt", "lt", "bpt", "ppm", "bpm", "vcm"}); break;
     case Kind::Heuristic: a.text = r.oneOf({"balance", "power", "uniform"}); break;
     case Kind::Display: a.text = r.oneOf({"srgb", "gamma2.2", "linear", "false-colour"}); break;
     case Kind::Grid: a.text = r.oneOf({"weighted", "unweighted", "weight"}); break;

@@ -98,6 +98,7 @@ private:
     void controlsWindow();
     void sceneControls();
     void renderControls();
+    bool renderMergeControls(RenderSettings& s);
     void runControls();
     void displayControls();
     void referenceControls();

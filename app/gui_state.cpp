@@ -1,5 +1,6 @@
 #include "gui_state.h"
 #include "json_fields.h"
+#include "parse_values.h"
 #include "renderer/path_expression.h"
 #include "viz/technique_grid.h"
 #include <cmath>
@@ -12,8 +13,7 @@ namespace pl::app {
 using nlohmann::json;
 
 namespace {
-const std::map<std::string, Algorithm> kAlgorithms{
-    {"pt", Algorithm::PT}, {"lt", Algorithm::LT}, {"bpt", Algorithm::BPT}};
+const std::map<std::string, Algorithm> kAlgorithmNames = algorithmNames();
 const std::map<std::string, MisHeuristic> kHeuristics{
     {"balance", MisHeuristic::Balance}, {"power", MisHeuristic::Power}, {"uniform", MisHeuristic::Uniform}};
 const std::map<std::string, SamplerKind> kSamplers{{"independent", SamplerKind::Independent},
@@ -98,6 +98,8 @@ json stateToJson(const GuiState& s) {
                    {"paths", r.paths},
                    {"explicitMis", r.explicitMis},
                    {"sampler", samplerName(r.sampler)},
+                   {"mergeRadius", r.mergeRadius},
+                   {"mergeAlpha", r.mergeAlpha},
                    {"targetSpp", s.targetSpp},
                    {"targetSeconds", s.targetSeconds},
                    {"paused", s.paused}};
@@ -151,7 +153,7 @@ void readSize(const Reader& top, const json& j, GuiState& s) {
 // "render": the settings and the target.
 void readRender(const Reader& top, GuiState& s) {
     Reader r = top.object("render");
-    s.settings.algorithm = lookup(r, "algorithm", kAlgorithms, s.settings.algorithm);
+    s.settings.algorithm = lookup(r, "algorithm", kAlgorithmNames, s.settings.algorithm);
     s.settings.heuristic = lookup(r, "heuristic", kHeuristics, s.settings.heuristic);
     s.settings.maxLength = r.number<int>("maxLength", s.settings.maxLength, 1, 64);
     s.settings.russianRoulette = r.boolean("russianRoulette", s.settings.russianRoulette);
@@ -159,6 +161,8 @@ void readRender(const Reader& top, GuiState& s) {
     s.settings.techniques = r.string("techniques", s.settings.techniques);
     s.settings.explicitMis = r.boolean("explicitMis", s.settings.explicitMis);
     s.settings.sampler = lookup(r, "sampler", kSamplers, s.settings.sampler);
+    s.settings.mergeRadius = r.number<double>("mergeRadius", s.settings.mergeRadius, 0, 1e30);
+    s.settings.mergeAlpha = r.number<double>("mergeAlpha", s.settings.mergeAlpha, 0.01, 1);
     try {
         (void)TechniqueMask::parse(s.settings.techniques, s.settings.maxLength);
     } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 // The Dear ImGui windows of the PathLab GUI (see gui_app.h).
 #include <imgui.h>
 #include <imgui_stdlib.h>
+#include <algorithm>
 #include <cmath>
 #include "gui_app.h"
 #include "gui_pixel_window.h"
@@ -158,6 +159,21 @@ void GuiApp::sceneControls() {
     }
 }
 
+// Vertex merging: the initial radius r_0 (0 = the scene's default) and alpha
+// of the schedule r_i = r_0 i^((alpha - 1) / 2) (renderer/merge_radius.h).
+bool GuiApp::renderMergeControls(RenderSettings& s) {
+    bool changed = false;
+    ImGui::InputDouble("merge radius r0", &s.mergeRadius, 0.0, 0.0, "%.5f");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: 0.003 x the scene's bounding radius");
+    if (ImGui::IsItemDeactivatedAfterEdit()) changed = true;
+    float alpha = float(s.mergeAlpha);
+    if (ImGui::SliderFloat("alpha", &alpha, 0.01f, 1.0f, "%.2f")) s.mergeAlpha = std::clamp(double(alpha), 0.01, 1.0);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("r_i = r_0 i^((alpha - 1) / 2); 1 keeps the radius fixed (biased)");
+    if (ImGui::IsItemDeactivatedAfterEdit()) changed = true;
+    s.mergeRadius = std::max(0.0, s.mergeRadius);
+    return changed;
+}
+
 // Render settings: every change restarts the accumulation.
 void GuiApp::renderControls() {
     ImGui::TextUnformatted("Render");
@@ -169,7 +185,14 @@ void GuiApp::renderControls() {
     changed |= ImGui::RadioButton("LT", &algo, int(Algorithm::LT));
     ImGui::SameLine();
     changed |= ImGui::RadioButton("BPT", &algo, int(Algorithm::BPT));
+    changed |= ImGui::RadioButton("PPM", &algo, int(Algorithm::PPM));
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("BPM", &algo, int(Algorithm::BPM));
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("VCM", &algo, int(Algorithm::VCM));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("vertex connection and merging: BPT plus photon-mapping merges");
     s.algorithm = Algorithm(algo);
+    if (usesMerging(s.algorithm)) changed |= renderMergeControls(s);
     int mis = int(s.heuristic);
     changed |= ImGui::RadioButton("balance", &mis, int(MisHeuristic::Balance));
     ImGui::SameLine();

@@ -3,7 +3,9 @@
 // accept the same spellings and report a bad value in the same words.
 #pragma once
 #include <glm/vec2.hpp>
+#include <map>
 #include <string>
+#include "renderer/render_settings.h"
 
 namespace pl::app {
 
@@ -19,5 +21,9 @@ Extent parseSize(const std::string& text, const std::string& option);
 // "X,Y" with any integers (whether the pixel lies in the image is the
 // command's check). Throws std::invalid_argument "OPTION: expected X,Y, got 'TEXT'".
 glm::ivec2 parsePixel(const std::string& text, const std::string& option);
+
+// Every algorithm by its name ("pt", "lt", "bpt", "ppm", "bpm", "vcm"), for
+// the flag, state-file and tour readers.
+std::map<std::string, Algorithm> algorithmNames();
 
 }  // namespace pl::app

@@ -43,9 +43,7 @@ void addNoDefaultLightFlag(CLI::App& c, RenderOptions& o) {
 }
 
 RenderOptions resolveRenderFlags(const RenderFlags& f) {
-    const std::map<std::string, Algorithm> algorithms{{"pt", Algorithm::PT},   {"lt", Algorithm::LT},
-                                                      {"bpt", Algorithm::BPT}, {"ppm", Algorithm::PPM},
-                                                      {"bpm", Algorithm::BPM}, {"vcm", Algorithm::VCM}};
+    const std::map<std::string, Algorithm> algorithms = algorithmNames();
     const std::map<std::string, MisHeuristic> heuristics{
         {"balance", MisHeuristic::Balance}, {"power", MisHeuristic::Power}, {"uniform", MisHeuristic::Uniform}};
     RenderOptions o = f.options;

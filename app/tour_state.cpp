@@ -1,12 +1,12 @@
 #include "tour_state.h"
 #include "json_fields.h"
+#include "parse_values.h"
 #include "renderer/technique.h"
 
 namespace pl::app {
 
 namespace {
-const std::map<std::string, Algorithm> kAlgorithms{
-    {"pt", Algorithm::PT}, {"lt", Algorithm::LT}, {"bpt", Algorithm::BPT}};
+const std::map<std::string, Algorithm> kAlgorithmNames = algorithmNames();
 const std::map<std::string, MisHeuristic> kHeuristics{
     {"balance", MisHeuristic::Balance}, {"power", MisHeuristic::Power}, {"uniform", MisHeuristic::Uniform}};
 const std::map<std::string, int> kGridImages{{"weighted", 0}, {"unweighted", 1}, {"weight", 2}};
@@ -15,13 +15,15 @@ const std::map<std::string, int> kDisplayModes{{"srgb", 0}, {"gamma2.2", 1}, {"l
 void readRender(const JsonFields& top, StepSetup& s) {
     JsonFields r = top.object("render");
     RenderSettings& st = s.settings;
-    st.algorithm = r.lookup("algorithm", kAlgorithms, st.algorithm);
+    st.algorithm = r.lookup("algorithm", kAlgorithmNames, st.algorithm);
     st.heuristic = r.lookup("heuristic", kHeuristics, st.heuristic);
     st.maxLength = r.integer("maxLength", st.maxLength, 1, 64);
     st.russianRoulette = r.boolean("russianRoulette", st.russianRoulette);
     st.seed = uint64_t(r.number("seed", double(st.seed), 0, 9007199254740992.0));
     st.techniques = r.string("techniques", st.techniques);
     st.explicitMis = r.boolean("explicitMis", st.explicitMis);
+    st.mergeRadius = r.number("mergeRadius", st.mergeRadius, 0, 1e30);
+    st.mergeAlpha = r.number("mergeAlpha", st.mergeAlpha, 0.01, 1);
     try {
         (void)TechniqueMask::parse(st.techniques, st.maxLength);
     } catch (const std::exception& e) {

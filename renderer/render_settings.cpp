@@ -14,6 +14,15 @@ const char* algorithmName(Algorithm a) {
     return "?";
 }
 
+bool algorithmFromName(const std::string& name, Algorithm& out) {
+    for (Algorithm a : kAlgorithms)
+        if (name == algorithmName(a)) {
+            out = a;
+            return true;
+        }
+    return false;
+}
+
 const char* samplerName(SamplerKind k) { return k == SamplerKind::Sobol ? "sobol" : "independent"; }
 
 TechniqueMask techniqueMask(const RenderSettings& st) {

@@ -17,6 +17,11 @@ namespace pl {
 // vertex (MIS among the merges), VCM is BPT plus BPM with MIS over both.
 enum class Algorithm { PT, LT, BPT, PPM, BPM, VCM };
 const char* algorithmName(Algorithm a);
+// Every algorithm, in the order the user interfaces list them.
+inline constexpr Algorithm kAlgorithms[] = {Algorithm::PT,  Algorithm::LT,  Algorithm::BPT,
+                                            Algorithm::PPM, Algorithm::BPM, Algorithm::VCM};
+// The algorithm called `name` ("pt", ..., "vcm"); false when there is none.
+bool algorithmFromName(const std::string& name, Algorithm& out);
 inline bool usesMerging(Algorithm a) { return a == Algorithm::PPM || a == Algorithm::BPM || a == Algorithm::VCM; }
 
 struct RenderSettings {
