@@ -11,6 +11,7 @@ using nlohmann::json;
 namespace {
 json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
 std::string baseName(const Technique& st) {
+    if (st.merge) return "k" + std::to_string(st.k()) + "_merge";
     return "k" + std::to_string(st.k()) + "_s" + std::to_string(st.s) + "_t" + std::to_string(st.t);
 }
 }  // namespace
@@ -40,6 +41,7 @@ void writeTechniqueImages(const Film& film, const TechniquePlan& plan, const std
                                        {"nan", c.nan},
                                        {"inf", c.inf},
                                        {"negative", c.negative}});
+        if (st.merge) index["techniques"].back()["merge"] = true;
     }
     index["left_out"] = techniqueListJson(plan)["left_out"];
     std::ofstream f(dir + "/index.json");
@@ -101,6 +103,14 @@ json renderStatsJson(const ProgressiveRenderer& r, const Scene& scene) {
         }
     }
     j["bad_samples_by_technique"] = per;
+    if (const VertexMerging* m = r.merging()) {  // the last iteration's light vertices
+        j["merge_radius"] = m->radius();
+        j["merge_radius_initial"] = m->schedule().r0;
+        j["merge_alpha"] = m->schedule().alpha;
+        j["light_vertices"] = m->store().vertexCount();
+        j["light_vertices_mergeable"] = m->store().mergeableCount();
+        j["light_vertex_store_bytes"] = m->store().bytes();
+    }
     return j;
 }
 

@@ -18,6 +18,7 @@ BidirectionalIntegrator::BidirectionalIntegrator(const Scene& scene, const Rende
     // The recursive weights know three technique sets: all of BPT, PT's and LT's.
     const bool userAll = TechniqueMask::parse(settings.techniques, settings.maxLength).isAll();
     recursive_ = userAll && !settings.explicitMis && !usesMerging(settings.algorithm);
+    if (usesMerging(settings.algorithm)) plan_.addMergeCells();
     classifier_ = PathClassifier(scene.materials);
     hasPathFilter_ = !settings.paths.empty();
     if (hasPathFilter_) pathFilter_ = PathExpression::parse(settings.paths);  // throws std::invalid_argument

@@ -6,6 +6,7 @@
 namespace pl {
 
 std::string techniqueName(const Technique& st) {
+    if (st.merge) return "k" + std::to_string(st.k()) + " (merge)";
     return "k" + std::to_string(st.k()) + " (s=" + std::to_string(st.s) + ",t=" + std::to_string(st.t) + ")";
 }
 
@@ -144,10 +145,19 @@ TechniquePlan::TechniquePlan(const Scene& scene, int maxLength, const TechniqueM
     }
 }
 
+void TechniquePlan::addMergeCells() {
+    mergeSlots_.assign(size_t(maxLength_) + 1, -1);
+    if (!hasDiffuse_) return;  // merging needs a non-specular vertex
+    for (int k = 2; k <= maxLength_; ++k) {
+        mergeSlots_[size_t(k)] = slotCount();
+        slotTechniques_.push_back(Technique::mergeCell(k));
+    }
+}
+
 std::vector<int> TechniquePlan::uncoveredLengths() const {
     std::vector<int> out;
     for (int k = 1; k <= maxLength_; ++k) {
-        bool any = false;
+        bool any = mergeSlot(k) >= 0;
         for (int s = 0; s <= k + 1; ++s) any = any || active(s, k + 1 - s);
         if (!any) out.push_back(k);
     }
@@ -168,6 +178,7 @@ std::vector<std::string> TechniquePlan::uncoveredPathClasses(int maxK) const {
             if ((usesS && !hasSpecular_) || (usesD && interior > 0 && !hasDiffuse_)) continue;
             auto specular = [&](int i) { return i >= 1 && i <= interior && ((bits >> (i - 1)) & 1); };
             bool covered = false;
+            for (int i = 1; i <= interior && mergeSlot(k) >= 0; ++i) covered = covered || !specular(i);
             for (int j = 0; j <= k + 1 && !covered; ++j) {
                 if (!active(j, k + 1 - j)) continue;
                 if (j >= 1 && j <= k && (specular(j - 1) || specular(j))) continue;

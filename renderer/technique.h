@@ -11,10 +11,13 @@ class Scene;
 
 struct Technique {
     int s = 0, t = 0;
+    // A merging cell (vertex_merging.h): all merges of length k, written {-1, k + 2, true}.
+    bool merge = false;
     int k() const { return s + t - 1; }
-    bool operator==(const Technique& o) const { return s == o.s && t == o.t; }
+    bool operator==(const Technique& o) const { return s == o.s && t == o.t && merge == o.merge; }
+    static Technique mergeCell(int k) { return {-1, k + 2, true}; }
 };
-std::string techniqueName(const Technique& st);  // "k2 (s=1,t=2)"
+std::string techniqueName(const Technique& st);  // "k2 (s=1,t=2)", "k3 (merge)"
 
 // Which techniques the user switched on. Syntax of parse(): comma separated
 // items, each optionally prefixed by '-' (remove): all, none, sN, tN, kN,
@@ -72,6 +75,11 @@ public:
     // connection would touch a specular vertex or a delta end.
     std::vector<std::string> uncoveredPathClasses(int maxK) const;
     bool pinhole() const { return pinhole_; }
+    // Vertex merging: one more slot per length k = 2 .. K for its merges,
+    // after the (s,t) slots. A merge covers every path with a non-specular
+    // interior vertex.
+    void addMergeCells();
+    int mergeSlot(int k) const { return k >= 2 && k < int(mergeSlots_.size()) ? mergeSlots_[size_t(k)] : -1; }
 
 private:
     // Rows k = 1..K hold k + 2 entries: the offset of row k is sum_{j<k} (j + 2).
@@ -86,6 +94,7 @@ private:
     std::vector<unsigned char> active_;  // per index: possible and enabled (compact, for the render loop)
     std::vector<int> slots_;             // per index: technique buffer slot, -1 when none
     std::vector<Technique> slotTechniques_;
+    std::vector<int> mergeSlots_;  // per k, -1 when none
 };
 
 }  // namespace pl

@@ -81,6 +81,7 @@ void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, 
         Contribution c;
         c.st = {s, t};
         c.merge = true;
+        c.slot = plan_.mergeSlot(k);
         c.x = px;
         c.y = py;
         c.unweighted = z.beta * ez.f * y.beta * norm;
