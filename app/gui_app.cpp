@@ -296,7 +296,9 @@ std::string GuiApp::loadReference(const std::string& spec) {
 }
 
 TechniquePlan GuiApp::uiPlan() const {
-    return TechniquePlan(*scene_, st_.settings.maxLength, techniqueMask(st_.settings));
+    TechniquePlan plan(*scene_, st_.settings.maxLength, techniqueMask(st_.settings));
+    if (usesMerging(st_.settings.algorithm)) plan.addMergeCells();
+    return plan;
 }
 
 void GuiApp::setTechniques(const TechniqueMask& mask) {
@@ -364,6 +366,8 @@ void GuiApp::requestTechniqueImages() {
     TechniquePlan plan = uiPlan();
     for (const TechniqueInfo& i : plan.all())
         if (i.possible && i.enabled) req.thumbnails.push_back(i.st);
+    for (int k = 2; k <= plan.maxLength(); ++k)
+        if (plan.mergeSlot(k) >= 0) req.thumbnails.push_back(Technique::mergeCell(k));
     req.large = st_.largeTechnique;
     session_->requestTechniqueImages(req);
 }
@@ -470,8 +474,8 @@ std::vector<std::string> renderInfo(const SessionSnapshot& s, const std::string&
 void GuiApp::layoutGrid() {
     const int f = thumbnailFactor();
     const int tw = (scene_->camera.width() + f - 1) / f, th = (scene_->camera.height() + f - 1) / f;
-    gridLayout_ =
-        viz::gridLayout(st_.settings.maxLength, tw, th, st_.gridKind == Film::TechniqueImage::Weight, panelTextScale());
+    gridLayout_ = viz::gridLayout(st_.settings.maxLength, tw, th, st_.gridKind == Film::TechniqueImage::Weight,
+                                  panelTextScale(), usesMerging(st_.settings.algorithm));
 }
 
 void GuiApp::drawGridInto(viz::Canvas& c) {

@@ -222,10 +222,13 @@ void readGrid(const Reader& top, const json& j, GuiState& s) {
         g.fail("image", "unknown image kind (use weighted, unweighted, weight)");
     if (g.has("large")) {
         const json& l = j.at("grid").at("large");
+        // [s, t], or [-1, k + 2] for the merging cell of length k (Technique::mergeCell).
         if (!l.is_array() || l.size() != 2 || !l[0].is_number_integer() || !l[1].is_number_integer() ||
-            l[0].get<int>() < 0 || l[1].get<int>() < 0)
-            g.fail("large", "expected [s, t]");
-        s.largeTechnique = Technique{l[0].get<int>(), l[1].get<int>()};
+            l[0].get<int>() < -1 || l[1].get<int>() < 0 || (l[0].get<int>() == -1 && l[1].get<int>() < 4) ||
+            l[1].get<int>() > 1 << 20)
+            g.fail("large", "expected [s, t] (or [-1, k + 2] for a merging cell)");
+        const int s0 = l[0].get<int>(), t0 = l[1].get<int>();
+        s.largeTechnique = s0 == -1 ? Technique::mergeCell(t0 - 2) : Technique{s0, t0};
     }
 }
 

@@ -584,6 +584,7 @@ void GuiApp::gridHover() {
 void GuiApp::gridCellHover(const viz::GridHit& hit) {
     const int K = st_.settings.maxLength;
     TechniquePlan plan = uiPlan();
+    if (hit.merge) return mergeCellHover(plan, hit.k);
     Technique t{hit.s, hit.t};
     const TechniqueInfo& info = plan.info(t.s, t.t);
     nextHovered_ = t;
@@ -612,6 +613,23 @@ void GuiApp::gridCellHover(const viz::GridHit& hit) {
             st_.largeTechnique = t;
         }
     }
+}
+
+// A merging cell: all merges of length k; a click opens it large.
+void GuiApp::mergeCellHover(const TechniquePlan& plan, int k) {
+    const Technique m = Technique::mergeCell(k);
+    nextHovered_ = m;
+    std::string tip = techniqueName(m);
+    if (plan.mergeSlot(k) < 0) {
+        tip += "\nimpossible: merging needs a non-specular surface";
+    } else {
+        tip += "\nslot " + std::to_string(plan.mergeSlot(k)) +
+               ": every merge of an eye vertex with the light vertices within the radius";
+        for (const auto& [pt, c] : snap_->stats.perTechnique)
+            if (pt == m) tip += "\ndropped: " + counterText(c);
+    }
+    ImGui::SetTooltip("%s", tip.c_str());
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && plan.mergeSlot(k) >= 0) st_.largeTechnique = m;
 }
 
 // Error against time while a reference is loaded: the running configuration's

@@ -80,6 +80,13 @@ public:
     // interior vertex.
     void addMergeCells();
     int mergeSlot(int k) const { return k >= 2 && k < int(mergeSlots_.size()) ? mergeSlots_[size_t(k)] : -1; }
+    bool hasMergeCells() const { return !mergeSlots_.empty(); }
+    // The slot of a technique or a merging cell, -1 when it has none.
+    int slotOf(const Technique& st) const {
+        const int k = st.k();
+        if (st.merge) return mergeSlot(k);
+        return k >= 1 && k <= maxLength_ && st.s >= 0 && st.t >= 0 ? slot(st.s, st.t) : -1;
+    }
 
 private:
     // Rows k = 1..K hold k + 2 entries: the offset of row k is sum_{j<k} (j + 2).

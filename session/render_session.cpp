@@ -276,10 +276,10 @@ void RenderSession::publish(bool withTechniques) {
             snap->request = request;
             snap->techniqueSpp = st.spp;
             auto take = [&](const Technique& t, int factor) -> std::optional<TechniqueSnapshot> {
-                if (!plan_->active(t.s, t.t)) return std::nullopt;
+                if (plan_->slotOf(t) < 0) return std::nullopt;  // not active (or no such merging cell)
                 TechniqueSnapshot ts;
                 ts.st = t;
-                ts.slot = plan_->slot(t.s, t.t);
+                ts.slot = plan_->slotOf(t);
                 ts.kind = request.kind;
                 ts.factor = factor;
                 ts.image = film.techniqueImage(ts.slot, request.kind, factor);

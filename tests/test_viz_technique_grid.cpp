@@ -33,19 +33,26 @@ struct Drawn {
 
 // Renders 24x24 pixels, K = 3, with `techniques`, and draws the grid of `kind`
 // with 12x12 thumbnails (2x2 blocks); the snapshot's `large` is technique `large`.
-Drawn drawGrid(const std::string& techniques, Film::TechniqueImage kind, Technique large, HeadlessContext&) {
+// With vertex merging (`algo` ppm, bpm, vcm) the grid has its merge column.
+Drawn drawGrid(const std::string& techniques, Film::TechniqueImage kind, Technique large, HeadlessContext&,
+               Algorithm algo = Algorithm::BPT) {
     auto scene = std::make_shared<const Scene>(scenes::loadScene("cornell-smallvcm-diffuse", 24, 24));
     RenderSettings s;
     s.maxLength = 3;
     s.techniques = techniques;
+    s.algorithm = algo;
+    s.mergeRadius = 0.05;
     RenderSession session(2);
     session.setScene(scene, s);
     TechniquePlan plan(*scene, s.maxLength, techniqueMask(s));
+    if (usesMerging(algo)) plan.addMergeCells();
     TechniqueImageRequest req;
     req.kind = kind;
     req.factor = 2;
     for (const TechniqueInfo& i : plan.all())
         if (i.possible && i.enabled) req.thumbnails.push_back(i.st);
+    for (int k = 2; k <= s.maxLength; ++k)
+        if (plan.mergeSlot(k) >= 0) req.thumbnails.push_back(Technique::mergeCell(k));
     req.large = large;
     session.requestTechniqueImages(req);
     session.setTarget(4, 0);
@@ -54,7 +61,7 @@ Drawn drawGrid(const std::string& techniques, Film::TechniqueImage kind, Techniq
     d.snap = session.snapshot();
     TechniqueGrid grid;
     grid.update(d.snap->thumbnails, ToneMap{});
-    d.layout = gridLayout(3, 12, 12, kind == Film::TechniqueImage::Weight);
+    d.layout = gridLayout(3, 12, 12, kind == Film::TechniqueImage::Weight, 2, usesMerging(algo));
     Framebuffer fb;
     fb.resize(d.layout.width, d.layout.height);
     fb.bind();
@@ -182,6 +189,36 @@ TEST_F(GridTest, UncoveredLengthIsWarned) {
     EXPECT_GT(redIn(d.layout.warning), 0);
     EXPECT_GT(redIn(d.layout.rowHeader(2)), 0);
     EXPECT_EQ(redIn(d.layout.rowHeader(1)), 0);
+}
+
+// VCM: the merge column's k = 2 cell shows the merging cell's image (2x2
+// block means, sRGB), the same as the film's full-resolution merge image.
+TEST_F(GridTest, MergeColumnShowsTheMergingCellsImage) {
+    Drawn d = drawGrid("all", Film::TechniqueImage::Weighted, Technique::mergeCell(2), *context_, Algorithm::VCM);
+    ASSERT_TRUE(d.snap->large.has_value());
+    ASSERT_EQ(d.snap->large->st, Technique::mergeCell(2));
+    const Image& full = d.snap->large->image;
+    Rect th = d.layout.thumbnail(2, d.layout.mergeIndex());
+    ASSERT_EQ(int(th.width()), 12);
+    int lit = 0;
+    for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 12; ++x) {
+            Rgb m = (full.at(2 * x, 2 * y) + full.at(2 * x + 1, 2 * y) + full.at(2 * x, 2 * y + 1) +
+                     full.at(2 * x + 1, 2 * y + 1)) /
+                    4.f;
+            const uint8_t* p = d.shot.at(int(th.x0) + x, int(th.y0) + y);
+            EXPECT_NEAR(p[0], srgbByte(m.x), 1) << x << "," << y;
+            EXPECT_NEAR(p[1], srgbByte(m.y), 1) << x << "," << y;
+            EXPECT_NEAR(p[2], srgbByte(m.z), 1) << x << "," << y;
+            lit += p[0] + p[1] + p[2] > 30;
+        }
+    EXPECT_GT(lit, 10);  // merges light the box's walls at k = 2
+    GridHit h = gridHit(d.layout, {th.x0 + 2, th.y0 + 2});
+    EXPECT_EQ(h.kind, GridHit::Cell);
+    EXPECT_TRUE(h.merge);
+    EXPECT_EQ(h.k, 2);
+    // The (s,t) grid without merging has no merge column: narrower.
+    EXPECT_LT(gridLayout(3, 12, 12, false).width, d.layout.width);
 }
 
 TEST(GridLayoutTest, HitsFindCellsBoxesAndHeaders) {

@@ -28,11 +28,12 @@ const Colour kWarn{1.f, 0.42f, 0.35f, 1.f};
 const float kLabelStrip = 22.f;
 }  // namespace
 
-GridLayout gridLayout(int maxLength, int thumbWidth, int thumbHeight, bool legend, float textScale) {
+GridLayout gridLayout(int maxLength, int thumbWidth, int thumbHeight, bool legend, float textScale, bool mergeColumn) {
     GridLayout l;
     const float u = textScale / 2.f;  // sizes below are at text scale 2
     const float th = Canvas::textHeight(textScale);
     l.maxLength = maxLength;
+    l.mergeColumn = mergeColumn;
     l.thumbWidth = thumbWidth;
     l.thumbHeight = thumbHeight;
     l.textScale = textScale;
@@ -41,7 +42,7 @@ GridLayout gridLayout(int maxLength, int thumbWidth, int thumbHeight, bool legen
     l.cellHeight = float(thumbHeight) + std::ceil(th + 4.f * u);
     l.headerWidth = std::ceil(Canvas::textWidth("k=10", textScale) + 16.f * u);
     float y = std::ceil(th + 10.f * u);  // the title
-    const int columns = maxLength + 2;
+    const int columns = maxLength + 2 + (mergeColumn ? 1 : 0);
     l.width = int(std::ceil(l.headerWidth + columns * (l.cellWidth + l.gap) + l.gap));
     if (legend) {
         const float x0 = Canvas::textWidth("mean MIS weight", textScale) + 24.f * u;  // its title left of the bar
@@ -99,6 +100,8 @@ GridHit gridHit(const GridLayout& l, glm::vec2 p) {
     }
     for (int s = 0; s <= l.maxLength + 1; ++s)
         if (l.columnHeader(s).contains(p.x, p.y)) return {GridHit::Column, s, -1, -1};
+    for (int k = 2; l.mergeColumn && k <= l.maxLength; ++k)
+        if (l.cell(k, l.mergeIndex()).contains(p.x, p.y)) return {GridHit::Cell, -1, k + 2, k, true};
     return h;
 }
 
@@ -150,6 +153,28 @@ std::string uncoveredWarning(const TechniquePlan& plan) {
     for (size_t i = 0; i < ks.size(); ++i) list += (i ? ", " : "") + std::to_string(ks[i]);
     return "no enabled technique samples k = " + list + ": " + (ks.size() > 1 ? "their" : "its") +
            " light is missing (biased image)";
+}
+
+// The merging cells, k = 2..K, in the last column (vertex_merging.h).
+void TechniqueGrid::drawMergeColumn(Canvas& c, const GridLayout& l, const TechniquePlan& plan,
+                                    std::optional<Technique> highlight) const {
+    const float ts = l.textScale, u = ts / 2.f;
+    Rect h = l.columnHeader(l.mergeIndex());
+    c.text(h.x0 + (h.width() - Canvas::textWidth("merge", ts)) * 0.5f, h.y0 + 4.f * u, "merge", ts, kText);
+    for (int k = 2; k <= l.maxLength; ++k) {
+        const Technique m = Technique::mergeCell(k);
+        Rect cell = l.cell(k, l.mergeIndex()), thumb = l.thumbnail(k, l.mergeIndex());
+        c.rect(cell, Colour(0.14f, 0.14f, 0.15f, 1.f));
+        auto it = textures_.find({m.s, m.t});
+        if (plan.mergeSlot(k) < 0)
+            c.rect(thumb, kImpossibleCell);
+        else if (it != textures_.end())
+            c.image(it->second->id(), thumb);
+        else
+            c.rect(thumb, Colour(0.f, 0.f, 0.f, 1.f));
+        c.text(cell.x0 + 3.f * u, thumb.y1 + 2.f * u, "merge", ts, kText);
+        if (highlight && *highlight == m) c.rectOutline(cell, 3.f, Colour(1.f, 0.9f, 0.2f, 1.f));
+    }
 }
 
 void TechniqueGrid::draw(Canvas& c, const GridLayout& l, const TechniquePlan& plan, Film::TechniqueImage kind,
@@ -209,6 +234,7 @@ void TechniqueGrid::draw(Canvas& c, const GridLayout& l, const TechniquePlan& pl
                 c.rectOutline(cell, 3.f, Colour(1.f, 0.9f, 0.2f, 1.f));
         }
     }
+    if (l.mergeColumn) drawMergeColumn(c, l, plan, highlight);
     std::string warn = uncoveredWarning(plan);
     if (!warn.empty()) c.text(l.warning.x0, l.warning.y0 + 3.f * u, warn, ts, kWarn);
     if (kind == Film::TechniqueImage::Weight && l.legend.width() > 0)

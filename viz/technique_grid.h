@@ -3,7 +3,8 @@
 // unweighted image or mean MIS weight (viridis, with a 0..1 legend), an
 // on/off box, and is hatched grey when the scene makes the technique
 // impossible. Rows no enabled technique covers are flagged, with a warning
-// line under the grid.
+// line under the grid. With vertex merging a last column holds each length's
+// merging cell (all merges of length k, k >= 2).
 #pragma once
 #include <map>
 #include <memory>
@@ -26,6 +27,7 @@ bool parseTechniqueImage(const std::string& name, Film::TechniqueImage& out);
 
 struct GridLayout {
     int maxLength = 0;
+    bool mergeColumn = false;  // a last column of merging cells
     int thumbWidth = 0, thumbHeight = 0;
     float cellWidth = 0, cellHeight = 0, gap = 6;
     float headerWidth = 0, headerHeight = 0, titleHeight = 0;
@@ -38,12 +40,15 @@ struct GridLayout {
     Rect checkbox(int k, int s) const;
     Rect rowHeader(int k) const;
     Rect columnHeader(int s) const;
+    int mergeIndex() const { return maxLength + 2; }  // the merge column's index for cell(), thumbnail()
 };
-GridLayout gridLayout(int maxLength, int thumbWidth, int thumbHeight, bool legend, float textScale = 2);
+GridLayout gridLayout(int maxLength, int thumbWidth, int thumbHeight, bool legend, float textScale = 2,
+                      bool mergeColumn = false);
 
 struct GridHit {
     enum Kind { None, Cell, Checkbox, Row, Column } kind = None;
-    int s = -1, t = -1, k = -1;
+    int s = -1, t = -1, k = -1;  // a merging cell: s = -1, t = k + 2 (Technique::mergeCell)
+    bool merge = false;
 };
 GridHit gridHit(const GridLayout& layout, glm::vec2 p);
 
@@ -57,6 +62,8 @@ public:
               const std::string& title, std::optional<Technique> highlight) const;
 
 private:
+    void drawMergeColumn(Canvas& c, const GridLayout& l, const TechniquePlan& plan,
+                         std::optional<Technique> highlight) const;
     std::map<std::pair<int, int>, std::unique_ptr<Texture>> textures_;
 };
 
