@@ -88,3 +88,20 @@ TEST(VcmTechniques, StatisticsReportTheLightVertexStore) {
     bpt.renderIteration();
     EXPECT_FALSE(renderStatsJson(bpt, scene).contains("light_vertex_store_bytes"));
 }
+
+// Merges land on the eye sample's own pixel and the store is filled in a
+// fixed order: the image does not depend on the number of threads, to the bit.
+TEST(VcmTechniques, ImageIndependentOfThreadCount) {
+    Scene scene = scenes::loadScene("cornell-smallvcm", 24, 24);
+    for (Algorithm a : {Algorithm::VCM, Algorithm::PPM}) {
+        ProgressiveRenderer one(scene, settings(a), true, 1), two(scene, settings(a), true, 2);
+        for (int i = 0; i < 3; ++i) {
+            one.renderIteration();
+            two.renderIteration();
+        }
+        EXPECT_EQ(one.film().image().rgb, two.film().image().rgb) << algorithmName(a);
+        const int slot = one.integrator().plan().mergeSlot(3);
+        EXPECT_EQ(one.film().techniqueImage(slot, Film::TechniqueImage::Weighted).rgb,
+                  two.film().techniqueImage(slot, Film::TechniqueImage::Weighted).rgb);
+    }
+}
