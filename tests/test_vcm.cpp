@@ -2,9 +2,11 @@
 //  - furnace (a closed diffuse sphere of albedo rho emitting Le, paths up
 //    to K segments carry L = Le (1 - rho^K) / (1 - rho)): PPM, BPM and VCM
 //    within 3 standard errors. On a sphere the ball of radius r around a
-//    surface point cuts out a cap of area exactly pi r^2 (Archimedes), so
-//    merging is unbiased there even with a large radius; a merge normalised
-//    without the pi (a wrong kernel) must miss by many standard errors;
+//    surface point cuts out a cap of area exactly pi r^2 (Archimedes), so a
+//    large radius (0.3 of the scene radius) leaves only the small bias of
+//    the curvature (light vertices whose incoming direction is below the
+//    eye vertex's horizon); a merge normalised without the pi (a wrong
+//    kernel) must miss by many standard errors;
 //  - the diffuse Cornell box: VCM's image mean agrees with BPT's within
 //    3 standard errors plus the merging bias, and with the radius
 //    shrinking (alpha = 0.75) BPM's error against a BPT reference falls from
@@ -73,6 +75,8 @@ TEST_P(VcmFurnace, ImageMeanMatchesClosedForm) {
     st.heuristic = h;
     const test::MeanSe m = test::meanSe(iterationMeans(scene, st, 24));
     const double expected = kLe * (1.0 - std::pow(kRho, kK)) / (1.0 - kRho);
+    std::printf("furnace %s %s: %.5f, closed form %.5f, se %.5f (%.2f se)\n", algorithmName(a), heuristicName(h),
+                m.mean, expected, m.se, (m.mean - expected) / m.se);
     EXPECT_GT(m.se, 0.0);
     EXPECT_NEAR(m.mean, expected, 3 * m.se + 1e-6) << algorithmName(a) << " se " << m.se;
 }
