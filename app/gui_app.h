@@ -98,6 +98,8 @@ private:
     void controlsWindow();
     void sceneControls();
     void renderControls();
+    bool renderMergeControls(RenderSettings& s);
+    void mergeCellHover(const TechniquePlan& plan, int k);
     void runControls();
     void displayControls();
     void referenceControls();
