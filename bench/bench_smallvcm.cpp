@@ -22,11 +22,14 @@ struct Config {
     std::string name;
     Algorithm algo;
     bool rr, techniqueImages;
-    double anchor;  // SmallVCM's samples/s, 0 = none
+    double anchor;            // SmallVCM's samples/s, 0 = none
+    int thumbnailFactor = 1;  // > 1: technique images at thumbnail resolution (the GUI's grid: 8 at 512x512)
+    bool oneFull = false;     // and (1,2) at full resolution too (a grid cell opened large)
 };
 struct Result {
     double samplesPerSecond = 0, raysPerSecond = 0, seconds = 0, peakMB = 0;
     int spp = 0;
+    double techniqueMB = 0;
 };
 
 Result runConfig(const Config& c, const std::string& scene, int spp, int threads) {
@@ -36,6 +39,12 @@ Result runConfig(const Config& c, const std::string& scene, int spp, int threads
     st.russianRoulette = c.rr;
     st.maxLength = 10;
     ProgressiveRenderer r(sc, st, c.techniqueImages, threads);
+    if (c.thumbnailFactor > 1) {
+        TechniqueResolution res{c.thumbnailFactor, {}};
+        if (c.oneFull) res.full.assign(size_t(r.integrator().plan().slotCount()), false);
+        if (c.oneFull) res.full[size_t(r.integrator().plan().slot(1, 2))] = true;
+        r.setTechniqueResolution(res);
+    }
     r.renderIteration();  // warm-up: page in buffers, spin up threads
     r.reset();
     for (int i = 0; i < spp; ++i) r.renderIteration();
@@ -47,6 +56,7 @@ Result runConfig(const Config& c, const std::string& scene, int spp, int threads
     rusage u;
     getrusage(RUSAGE_SELF, &u);
     res.peakMB = u.ru_maxrss / 1024.0;
+    res.techniqueMB = double(r.film().techniqueBytes()) / 1e6;
     return res;
 }
 }  // namespace
@@ -67,6 +77,8 @@ int main(int argc, char** argv) {
         {"bpt (no rr)", Algorithm::BPT, false, false, 0},
         {"bpt (no rr), technique images", Algorithm::BPT, false, true, 0},
         {"pt (no rr)", Algorithm::PT, false, false, 0},
+        {"bpt --rr, technique thumbnails", Algorithm::BPT, true, true, 0.375e6, 8},
+        {"bpt --rr, thumbnails + 1 full", Algorithm::BPT, true, true, 0.375e6, 8, true},
     };
     std::printf("scene %s, 512x512, max length 10, %d spp per row, %s threads\n", scene.c_str(), spp,
                 threads ? std::to_string(threads).c_str() : "all");
@@ -102,5 +114,9 @@ int main(int argc, char** argv) {
     std::printf("technique images on / off (bpt --rr): %.2f of the throughput (goal: >= 0.5)\n",
                 results[1].samplesPerSecond / results[0].samplesPerSecond);
     std::printf("peak memory, bpt --rr: %.0f MB (SmallVCM: 250 MB)\n", results[0].peakMB);
+    for (int i : {1, 6, 7})
+        std::printf("%s / off: %.2f of the throughput, technique buffers %.1f MB, peak %.0f MB\n",
+                    configs[i].name.c_str(), results[i].samplesPerSecond / results[0].samplesPerSecond,
+                    results[i].techniqueMB, results[i].peakMB);
     return 0;
 }

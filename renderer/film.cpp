@@ -12,32 +12,69 @@ Film::Film(int width, int height, const TechniquePlan* plan, bool techniqueImage
     sumSq_.assign(n * 3, 0.0);
     slots_ = plan ? plan->slotCount() : 0;
     counters_ = std::make_unique<Counter[]>(size_t(slots_) + 1);
-    if (techniqueImages_) technique_ = ZeroedBuffer(size_t(slots_) * n * 8);
+    full_.resize(size_t(slots_));
+    fullStart_.assign(size_t(slots_), 0);
+    if (techniqueImages_) setTechniqueResolution(TechniqueResolution::allFull(slots_));
+}
+
+void Film::setTechniqueResolution(const TechniqueResolution& r) {
+    if (!techniqueImages_) return;
+    const size_t n = size_t(width_) * height_;
+    for (int slot = 0; slot < slots_; ++slot) {
+        ZeroedBuffer& b = full_[size_t(slot)];
+        if (r.isFull(slot) && !b.data()) {
+            b = ZeroedBuffer(n * 8);
+            fullStart_[size_t(slot)] = iterations_;
+        } else if (!r.isFull(slot)) {
+            b = ZeroedBuffer();
+        }
+    }
+    const int f = std::max(1, r.thumbnailFactor);
+    if (f != thumbFactor()) {
+        thumbW_ = f > 1 ? (width_ + f - 1) / f : 0;
+        thumbH_ = f > 1 ? (height_ + f - 1) / f : 0;
+        thumb_ = ZeroedBuffer(size_t(slots_) * thumbW_ * thumbH_ * 8);
+        thumbStart_ = iterations_;
+    }
+    resolution_ = r;
+    resolution_.thumbnailFactor = f;
+    resolution_.full.resize(size_t(slots_), false);
 }
 
 namespace {
-// Adds one contribution to a pixel of the image and of its technique buffer.
-void addTo(float* image, float* technique, const Rgb& weighted, const Rgb& unweighted, float weight) {
-    auto add = [](float& target, float v) { target += v; };
-    add(image[0], weighted.x);
-    add(image[1], weighted.y);
-    add(image[2], weighted.z);
-    if (!technique) return;
-    add(technique[0], weighted.x);
-    add(technique[1], weighted.y);
-    add(technique[2], weighted.z);
-    add(technique[3], unweighted.x);
-    add(technique[4], unweighted.y);
-    add(technique[5], unweighted.z);
-    add(technique[6], weight);
-    add(technique[7], 1.f);
+// Adds one contribution to a pixel of a technique buffer.
+void addTo(float* technique, const Rgb& weighted, const Rgb& unweighted, float weight) {
+    technique[0] += weighted.x;
+    technique[1] += weighted.y;
+    technique[2] += weighted.z;
+    technique[3] += unweighted.x;
+    technique[4] += unweighted.y;
+    technique[5] += unweighted.z;
+    technique[6] += weight;
+    technique[7] += 1.f;
+}
+void addTo(float* image, const Rgb& weighted) {
+    image[0] += weighted.x;
+    image[1] += weighted.y;
+    image[2] += weighted.z;
 }
 }  // namespace
 
+// Film pixel p = (x, y): its own pixel at full resolution, its block's
+// pixel at thumbnail resolution.
+void Film::addTechnique(int slot, size_t p, int x, int y, const Rgb& weighted, const Rgb& unweighted, float weight) {
+    if (float* f = full_[size_t(slot)].data()) addTo(f + p * 8, weighted, unweighted, weight);
+    const int tf = thumbFactor();
+    if (tf > 1) {
+        const size_t q = (size_t(slot) * thumbH_ + size_t(y / tf)) * thumbW_ + size_t(x / tf);
+        addTo(thumb_.data() + q * 8, weighted, unweighted, weight);
+    }
+}
+
 void Film::addOwnPixel(const Contribution& c) {
     const size_t p = size_t(c.y) * width_ + c.x;
-    float* t = techniqueImages_ && c.slot >= 0 ? techniquePixel(c.slot, p) : nullptr;
-    addTo(&current_[p * 3], t, c.weighted, c.unweighted, c.weight);
+    addTo(&current_[p * 3], c.weighted);
+    if (techniqueImages_ && c.slot >= 0) addTechnique(c.slot, p, c.x, c.y, c.weighted, c.unweighted, c.weight);
 }
 
 Splat Film::toSplat(const Contribution& c) const {
@@ -45,10 +82,12 @@ Splat Film::toSplat(const Contribution& c) const {
 }
 
 void Film::addSplats(const std::vector<Splat>& splats, size_t begin, size_t end) {
+    const uint32_t w = uint32_t(width_);
     for (const Splat& s : splats) {
         if (s.pixel < begin || s.pixel >= end) continue;
-        float* t = techniqueImages_ && s.slot >= 0 ? techniquePixel(s.slot, s.pixel) : nullptr;
-        addTo(&splat_[size_t(s.pixel) * 3], t, s.weighted, s.unweighted, s.weight);
+        addTo(&splat_[size_t(s.pixel) * 3], s.weighted);
+        if (techniqueImages_ && s.slot >= 0)
+            addTechnique(s.slot, s.pixel, int(s.pixel % w), int(s.pixel / w), s.weighted, s.unweighted, s.weight);
     }
 }
 
@@ -67,7 +106,10 @@ void Film::reset() {
     std::fill(splat_.begin(), splat_.end(), 0.f);
     std::fill(sum_.begin(), sum_.end(), 0.0);
     std::fill(sumSq_.begin(), sumSq_.end(), 0.0);
-    technique_.zero();
+    for (ZeroedBuffer& b : full_) b.zero();
+    thumb_.zero();
+    std::fill(fullStart_.begin(), fullStart_.end(), 0);
+    thumbStart_ = 0;
     for (int i = 0; i <= slots_; ++i) counters_[i].nan = counters_[i].inf = counters_[i].negative = 0;
     iterations_ = 0;
 }
@@ -91,12 +133,29 @@ Image Film::standardError() const {
     return img;
 }
 
+Film::Source Film::source(int slot, int factor) const {
+    if (!techniqueImages_ || slot < 0 || slot >= slots_) return Source::None;
+    const int tf = thumbFactor();
+    if (tf > 1 && factor >= tf && factor % tf == 0) return Source::Thumbnail;
+    return full_[size_t(slot)].data() ? Source::Full : Source::None;
+}
+
+uint64_t Film::techniqueIterations(int slot, int factor) const {
+    switch (source(slot, std::max(1, factor))) {
+    case Source::Full: return iterations_ - fullStart_[size_t(slot)];
+    case Source::Thumbnail: return iterations_ - thumbStart_;
+    case Source::None: break;
+    }
+    return 0;
+}
+
 Image Film::techniqueImage(int slot, TechniqueImage kind) const {
     Image img(width_, height_);
-    if (!techniqueImages_ || slot < 0 || slot >= slots_) return img;
+    if (source(slot, 1) != Source::Full) return img;
     const size_t n = size_t(width_) * height_;
-    const float* t = technique_.data() + size_t(slot) * n * 8;
-    const float inv = iterations_ ? 1.f / float(iterations_) : 0.f;
+    const float* t = full_[size_t(slot)].data();
+    const uint64_t iterations = techniqueIterations(slot, 1);
+    const float inv = iterations ? 1.f / float(iterations) : 0.f;
     for (size_t p = 0; p < n; ++p) {
         const float* v = &t[p * 8];
         for (int c = 0; c < 3; ++c) {
@@ -112,11 +171,13 @@ Image Film::techniqueImage(int slot, TechniqueImage kind) const {
 
 Image Film::techniqueImage(int slot, TechniqueImage kind, int factor) const {
     if (factor <= 1) return techniqueImage(slot, kind);
+    if (source(slot, factor) == Source::Thumbnail) return fromThumbnails(slot, kind, factor);
     const int w = (width_ + factor - 1) / factor, h = (height_ + factor - 1) / factor;
     Image img(w, h);
-    if (!techniqueImages_ || slot < 0 || slot >= slots_) return img;
-    const float* t = technique_.data() + size_t(slot) * width_ * height_ * 8;
-    const float inv = iterations_ ? 1.f / float(iterations_) : 0.f;
+    if (source(slot, factor) != Source::Full) return img;
+    const float* t = full_[size_t(slot)].data();
+    const uint64_t iterations = techniqueIterations(slot, factor);
+    const float inv = iterations ? 1.f / float(iterations) : 0.f;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             Rgb sum(0.f);
@@ -135,6 +196,32 @@ Image Film::techniqueImage(int slot, TechniqueImage kind, int factor) const {
     return img;
 }
 
+// An output pixel covers r x r thumbnail pixels (r = factor / thumbnail
+// factor): the sums of their blocks over the film pixels they cover and the
+// iterations (weighted, unweighted), or over the samples (weight).
+Image Film::fromThumbnails(int slot, TechniqueImage kind, int factor) const {
+    const int r = factor / thumbFactor(), w = (thumbW_ + r - 1) / r, h = (thumbH_ + r - 1) / r;
+    Image img(w, h);
+    const float* t = thumb_.data() + size_t(slot) * thumbW_ * thumbH_ * 8;
+    const double iterations = double(techniqueIterations(slot, factor));
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            double v[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+            for (int j = y * r; j < std::min(thumbH_, (y + 1) * r); ++j)
+                for (int i = x * r; i < std::min(thumbW_, (x + 1) * r); ++i)
+                    for (int c = 0; c < 8; ++c) v[c] += t[(size_t(j) * thumbW_ + i) * 8 + c];
+            const int x0 = x * factor, y0 = y * factor;
+            const double pixels = double(std::min(width_, x0 + factor) - x0) * (std::min(height_, y0 + factor) - y0);
+            const double inv = iterations > 0 ? 1.0 / (pixels * iterations) : 0.0;
+            const int off = kind == TechniqueImage::Unweighted ? 3 : 0;
+            if (kind == TechniqueImage::Weight)
+                img.set(x, y, Rgb(v[7] > 0 ? float(v[6] / v[7]) : 0.f));
+            else
+                img.set(x, y, Rgb(float(v[off] * inv), float(v[off + 1] * inv), float(v[off + 2] * inv)));
+        }
+    return img;
+}
+
 SampleCounters Film::counters(int slot) const {
     SampleCounters out;
     for (int i = 0; i <= slots_; ++i) {
@@ -146,6 +233,10 @@ SampleCounters Film::counters(int slot) const {
     return out;
 }
 
-size_t Film::techniqueBytes() const { return technique_.size() * sizeof(float); }
+size_t Film::techniqueBytes() const {
+    size_t n = thumb_.size();
+    for (const ZeroedBuffer& b : full_) n += b.size();
+    return n * sizeof(float);
+}
 
 }  // namespace pl

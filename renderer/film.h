@@ -4,6 +4,10 @@
 //   unweighted - sum of f/p (the technique's own estimate of length-k light),
 //   weight     - mean MIS weight over the samples where the technique had a
 //                non-zero contribution.
+// Each technique's images are kept at full resolution, at thumbnail
+// resolution (sums over blocks of film pixels), or both, as a
+// TechniqueResolution says (technique_resolution.h); a resolution a slot
+// gains between iterations starts empty and counts its own iterations.
 // Contributions of t >= 2 land on the sample's own pixel, which only one
 // thread renders in an iteration; those of t <= 1 are splats at any pixel.
 // A parallel iteration keeps its splats per tile of source rows and adds them
@@ -18,6 +22,7 @@
 #include <vector>
 #include "contribution.h"
 #include "technique.h"
+#include "technique_resolution.h"
 #include "image.h"
 #include "zeroed_buffer.h"
 
@@ -37,8 +42,17 @@ struct Splat {
 
 class Film {
 public:
-    // `plan` (may be null) gives the technique slots; technique images only when `techniqueImages`.
+    // `plan` (may be null) gives the technique slots; technique images only
+    // when `techniqueImages`, then every slot at full resolution.
     Film(int width, int height, const TechniquePlan* plan, bool techniqueImages);
+    // Between iterations: allocates the buffers `r` adds (empty, counting
+    // iterations from now) and frees those it drops. No effect without
+    // technique images.
+    void setTechniqueResolution(const TechniqueResolution& r);
+    const TechniqueResolution& techniqueResolution() const { return resolution_; }
+    // Rows of film pixels that share a thumbnail row: the threads that add
+    // samples must split the rows at multiples of it (1 without thumbnails).
+    int techniqueRowBlock() const { return thumbFactor() > 1 ? thumbFactor() : 1; }
 
     // Counts a non-finite or negative contribution and returns false; false
     // too for a pixel outside the film.
@@ -60,10 +74,17 @@ public:
     // Standard error of the mean per pixel and channel (from per-iteration values).
     Image standardError() const;
     enum class TechniqueImage { Weighted, Unweighted, Weight };
+    // At full resolution; black for a slot not kept at full resolution.
     Image techniqueImage(int slot, TechniqueImage kind) const;
     // The same, each output pixel the mean of factor x factor pixels (partial
     // blocks at the right and bottom average what they cover): thumbnails.
+    // Read from the thumbnail buffers when `factor` is a multiple of their
+    // factor (the weight: the block's weight sum over its sample count), else
+    // from the full-resolution buffer; black if the slot has neither.
     Image techniqueImage(int slot, TechniqueImage kind, int factor) const;
+    // The iterations the image above averages (fewer than iterations() for a
+    // resolution the slot gained during the render; 0 if it has none).
+    uint64_t techniqueIterations(int slot, int factor = 1) const;
     SampleCounters counters(int slot) const;  // slot -1: all techniques
     size_t techniqueBytes() const;
 
@@ -75,10 +96,19 @@ private:
     std::vector<float> current_;       // this iteration, own-pixel contributions, RGB
     std::vector<float> splat_;         // this iteration, splats (added in tile order), RGB
     std::vector<double> sum_, sumSq_;  // over iterations, RGB
-    // Per slot, 8 floats per pixel: weighted RGB, unweighted RGB, weight sum,
-    // count; slot j's pixels start at j * width * height * 8.
-    ZeroedBuffer technique_;
-    float* techniquePixel(int slot, size_t p) { return technique_.data() + (size_t(slot) * width_ * height_ + p) * 8; }
+    // 8 floats per pixel: weighted RGB, unweighted RGB, weight sum, count.
+    TechniqueResolution resolution_;
+    std::vector<ZeroedBuffer> full_;   // per slot, width * height pixels, or empty
+    std::vector<uint64_t> fullStart_;  // iterations_ when full_[slot] started
+    // All slots, thumbW_ * thumbH_ pixels each: sums over factor x factor blocks.
+    ZeroedBuffer thumb_;
+    int thumbW_ = 0, thumbH_ = 0;
+    uint64_t thumbStart_ = 0;
+    int thumbFactor() const { return resolution_.thumbnailFactor; }
+    enum class Source { None, Full, Thumbnail };
+    Source source(int slot, int factor) const;
+    void addTechnique(int slot, size_t p, int x, int y, const Rgb& weighted, const Rgb& unweighted, float weight);
+    Image fromThumbnails(int slot, TechniqueImage kind, int factor) const;
     struct Counter {
         std::atomic<uint64_t> nan{0}, inf{0}, negative{0};
     };

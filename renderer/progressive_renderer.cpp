@@ -24,6 +24,12 @@ void ProgressiveRenderer::reset() {
     seconds_ = 0;
 }
 
+void ProgressiveRenderer::setTechniqueResolution(const TechniqueResolution& r) {
+    film_.setTechniqueResolution(r);
+    if (splats_.rowBlock() != film_.techniqueRowBlock())
+        splats_ = SplatTiles(scene_.camera.height(), film_.techniqueRowBlock());
+}
+
 void ProgressiveRenderer::renderIteration() {
     auto t0 = std::chrono::steady_clock::now();
     const int w = scene_.camera.width();

@@ -26,6 +26,9 @@ public:
     uint64_t rays() const { return rays_; }
     double seconds() const { return seconds_; }
     void reset();
+    // Between iterations: which technique images to keep at which resolution
+    // (Film::setTechniqueResolution).
+    void setTechniqueResolution(const TechniqueResolution& r);
     // Stop request for the iteration in progress (from another thread); the
     // partial iteration is discarded.
     void cancel() { cancel_ = true; }

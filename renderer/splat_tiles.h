@@ -18,22 +18,26 @@ namespace pl {
 
 class SplatTiles {
 public:
-    static constexpr int kRows = 4;  // rows per tile
-    explicit SplatTiles(int height);
+    static constexpr int kRows = 4;  // rows per tile, at least
+    // `rowBlock`: tiles start at multiples of it (Film::techniqueRowBlock), so
+    // that no two threads add to the same thumbnail row.
+    explicit SplatTiles(int height, int rowBlock = 1);
 
     int count() const { return int(tiles_.size()); }
-    int firstRow(int tile) const { return tile * kRows; }
+    int firstRow(int tile) const { return tile * rows_; }
+    int rowBlock() const { return rowBlock_; }
     int endRow(int tile) const;
     std::vector<Splat>& splats(int tile) { return tiles_[size_t(tile)]; }
 
     // Adds every tile's splats to the film in tile order, in parallel over
-    // bands of pixels, and empties the tiles (keeping their memory).
+    // bands of rows (starting at multiples of the film's technique row
+    // block), and empties the tiles (keeping their memory).
     void deposit(Film& film, tbb::task_arena& arena);
     void clear();
     size_t bytes() const;
 
 private:
-    int height_;
+    int height_, rowBlock_, rows_;
     std::vector<std::vector<Splat>> tiles_;
 };
 
