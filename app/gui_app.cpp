@@ -404,6 +404,7 @@ void GuiApp::update(bool spreadOverFrames) {
         }
         ++techniqueVersion_;
         shownTechniqueSpp_ = s.techniqueSpp;
+        shownThumbnailSpp_ = s.thumbnails.empty() ? s.techniqueSpp : s.thumbnails.front().spp;
         shownTechniqueGeneration_ = s.stats.generation;
         shownRequest_ = s.request;
     }
@@ -476,7 +477,8 @@ void GuiApp::layoutGrid() {
 
 void GuiApp::drawGridInto(viz::Canvas& c) {
     // The spp of the thumbnails shown (they may lag the snapshot by a frame).
-    const uint64_t spp = shownTechniqueSpp_ == ~0ull ? snap_->techniqueSpp : shownTechniqueSpp_;
+    // A new thumbnail size starts its thumbnails afresh: their own count.
+    const uint64_t spp = shownTechniqueSpp_ == ~0ull ? snap_->techniqueSpp : shownThumbnailSpp_;
     std::string title = std::string("techniques (s,t): ") + viz::techniqueImageName(st_.gridKind) + " images, " +
                         std::to_string(spp) + " spp";
     grid_.draw(c, gridLayout_, uiPlan(), st_.gridKind, title, hovered_);

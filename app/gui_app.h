@@ -115,6 +115,7 @@ private:
     void inspectorTable(const char* id, const viz::TextTable& t, bool techniques, const viz::PathReveal& rv);
     void statsWindow();
     void helpWindow();
+    void largeTechniqueCaption(const Technique& t);
     void largeTechniqueWindow();
     void errorWindow();
     void shortcuts();
@@ -161,6 +162,7 @@ private:
     std::unique_ptr<PixelWindow> pixelWindow_;  // "Pixel": the per-pixel sample explorer
     std::shared_ptr<const SessionSnapshot> snap_;
     uint64_t shownGeneration_ = ~0ull, shownSpp_ = ~0ull, shownTechniqueSpp_ = ~0ull;
+    uint64_t shownThumbnailSpp_ = 0;
     uint64_t shownTechniqueGeneration_ = ~0ull;
     TechniqueImageRequest shownRequest_;
     bool toneMapDirty_ = true;

@@ -632,6 +632,25 @@ void GuiApp::errorWindow() {
     ImGui::End();
 }
 
+// A cell opened large accumulates at full resolution from then on: its own
+// sample count, and until its first one the thumbnail, blocky.
+void GuiApp::largeTechniqueCaption(const Technique& t) {
+    const char* kind = viz::techniqueImageName(st_.gridKind);
+    const unsigned long long all = snap_->techniqueSpp;
+    if (!snap_->large || !(snap_->large->st == t)) {
+        ImGui::Text("%s image, %llu spp", kind, all);
+    } else if (snap_->large->factor > 1) {
+        ImGui::Text("%s image, %llu spp at thumbnail resolution (1/%d)", kind, (unsigned long long)snap_->large->spp,
+                    snap_->large->factor);
+        ImGui::TextColored(kDimColour, "full resolution from the next sample on (render on, or reset)");
+    } else if (snap_->large->spp < all) {
+        ImGui::Text("%s image, %llu of %llu spp (full resolution since it was opened)", kind,
+                    (unsigned long long)snap_->large->spp, all);
+    } else {
+        ImGui::Text("%s image, %llu spp", kind, (unsigned long long)snap_->large->spp);
+    }
+}
+
 void GuiApp::largeTechniqueWindow() {
     if (!st_.largeTechnique) return;
     bool open = true;
@@ -641,8 +660,7 @@ void GuiApp::largeTechniqueWindow() {
     ImGui::SetNextWindowPos(ImVec2(d.x * 0.58f, d.y * 0.04f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(std::min(560.f, d.x * 0.4f), std::min(600.f, d.y * 0.6f)), ImGuiCond_FirstUseEver);
     if (ImGui::Begin(title.c_str(), &open)) {
-        ImGui::Text("%s image, %llu spp", viz::techniqueImageName(st_.gridKind),
-                    (unsigned long long)snap_->techniqueSpp);
+        largeTechniqueCaption(t);
         if (!snap_->large || !(snap_->large->st == t)) {
             ImGui::TextColored(kDimColour, "waiting for the renderer...");
         } else {

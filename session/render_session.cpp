@@ -6,7 +6,22 @@
 namespace pl {
 
 bool TechniqueImageRequest::operator==(const TechniqueImageRequest& o) const {
-    return kind == o.kind && thumbnails == o.thumbnails && factor == o.factor && large == o.large;
+    return kind == o.kind && thumbnails == o.thumbnails && factor == o.factor && large == o.large &&
+           fullResolution == o.fullResolution;
+}
+
+TechniqueResolution techniqueResolution(const TechniqueImageRequest& request, const TechniquePlan& plan) {
+    TechniqueResolution r;
+    r.thumbnailFactor = std::max(1, request.factor);
+    r.full.assign(size_t(plan.slotCount()), false);
+    auto full = [&](const Technique& t) {
+        if (plan.active(t.s, t.t)) r.full[size_t(plan.slot(t.s, t.t))] = true;
+    };
+    if (request.large) full(*request.large);
+    for (const Technique& t : request.fullResolution) full(t);
+    if (r.thumbnailFactor == 1)
+        for (const Technique& t : request.thumbnails) full(t);
+    return r;
 }
 
 const char* sessionStateName(SessionState s) {
@@ -221,6 +236,14 @@ Image RenderSession::downsample(const Image& img, int factor) {
     return out;
 }
 
+Image RenderSession::upsample(const Image& img, int factor, int width, int height) {
+    Image out(width, height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            out.set(x, y, img.at(std::min(img.width - 1, x / factor), std::min(img.height - 1, y / factor)));
+    return out;
+}
+
 // Called on the render thread with the mutex NOT held: only the render thread
 // touches the film, so the copies need no lock; the swap of the pointer does.
 void RenderSession::publish(bool withTechniques) {
@@ -255,6 +278,7 @@ void RenderSession::publish(bool withTechniques) {
     snap->settings = settings_;
     snap->plan = plan_;
     if (renderer_) {
+        renderer_->setTechniqueResolution(techniqueResolution(request, *plan_));  // between iterations
         const Film& film = renderer_->film();
         SessionStats& st = snap->stats;
         st.spp = film.iterations();
@@ -282,7 +306,14 @@ void RenderSession::publish(bool withTechniques) {
                 ts.slot = plan_->slot(t.s, t.t);
                 ts.kind = request.kind;
                 ts.factor = factor;
+                ts.spp = film.techniqueIterations(ts.slot, factor);
                 ts.image = film.techniqueImage(ts.slot, request.kind, factor);
+                if (factor == 1 && ts.spp == 0 && request.factor > 1) {  // not yet at full resolution
+                    ts.factor = request.factor;
+                    ts.spp = film.techniqueIterations(ts.slot, ts.factor);
+                    ts.image = upsample(film.techniqueImage(ts.slot, request.kind, ts.factor), ts.factor, film.width(),
+                                        film.height());
+                }
                 return ts;
             };
             // Each thumbnail reads its technique's whole buffer: in parallel.

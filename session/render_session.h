@@ -20,21 +20,30 @@
 
 namespace pl {
 
-// Which technique images the UI wants in its snapshots.
+// Which technique images the UI wants in its snapshots. The film keeps at
+// full resolution only `large`, `fullResolution` and, with factor 1, the
+// thumbnails; with factor > 1 every technique at thumbnail resolution (sums
+// over factor x factor blocks). A technique that gains full resolution
+// during a render accumulates there from then on, with its own sample count
+// (TechniqueSnapshot::spp); one that loses it drops that buffer.
 struct TechniqueImageRequest {
     Film::TechniqueImage kind = Film::TechniqueImage::Weighted;
-    std::vector<Technique> thumbnails;  // these (s,t), reduced by `factor`
-    int factor = 1;                     // a thumbnail pixel is the mean of factor x factor film pixels
-    std::optional<Technique> large;     // one technique at full resolution
+    std::vector<Technique> thumbnails;      // these (s,t), reduced by `factor`
+    int factor = 1;                         // a thumbnail pixel is the mean of factor x factor film pixels
+    std::optional<Technique> large;         // one technique at full resolution
+    std::vector<Technique> fullResolution;  // also accumulated at full resolution (not in the snapshots)
     bool operator==(const TechniqueImageRequest& o) const;
 };
+// The film's resolutions for `request` under `plan`'s slots.
+TechniqueResolution techniqueResolution(const TechniqueImageRequest& request, const TechniquePlan& plan);
 
 struct TechniqueSnapshot {
     Technique st;
     int slot = -1;
     Film::TechniqueImage kind = Film::TechniqueImage::Weighted;
-    int factor = 1;
-    Image image;
+    int factor = 1;    // the resolution the film kept it at: 1 full, else thumbnail blocks
+    uint64_t spp = 0;  // the iterations `image` averages (fewer than the render's if it gained this resolution late)
+    Image image;       // for `large` before its first full-resolution iteration: the thumbnail, each pixel repeated
 };
 
 enum class SessionState { NoScene, Rendering, Paused, Done, Failed };
@@ -123,6 +132,8 @@ public:
     // Box filter: each output pixel is the mean of factor x factor input
     // pixels (partial blocks at the right/bottom edge average what they cover).
     static Image downsample(const Image& img, int factor);
+    // Each pixel of `img` repeated factor x factor times, cut to width x height.
+    static Image upsample(const Image& img, int factor, int width, int height);
 
 private:
     void run();

@@ -40,7 +40,8 @@ TEST(RenderSession, SnapshotIsTheProgressiveRenderersImage) {
     ASSERT_EQ(a.rgb.size(), b.rgb.size());
     // Splats (t <= 1) are added atomically in thread order: equal up to float rounding.
     for (size_t i = 0; i < a.rgb.size(); ++i) EXPECT_NEAR(a.rgb[i], b.rgb[i], 1e-4f * (1.f + std::abs(b.rgb[i]))) << i;
-    EXPECT_EQ(snap->stats.techniqueBytes, ref.film().techniqueBytes());
+    EXPECT_EQ(snap->stats.techniqueBytes, 0u);  // no technique images requested: no buffers
+    EXPECT_GT(ref.film().techniqueBytes(), 0u);
     EXPECT_EQ(snap->stats.perTechnique.size(), size_t(ref.integrator().plan().slotCount()));
     EXPECT_GT(snap->stats.rays, 0u);
     EXPECT_GT(snap->stats.samplesPerSecond, 0.0);
@@ -81,6 +82,49 @@ TEST(RenderSession, TechniqueImagesAreTheFilmsDownsampled) {
     float total = 0.f;
     for (float v : full.rgb) total += v;
     EXPECT_GT(total, 0.f);
+}
+
+// The grid's request: every technique at thumbnail resolution, the cell
+// opened large at full resolution. One opened after the render stopped shows
+// its thumbnail until full-resolution samples arrive, with the thumbnail's count.
+TEST(RenderSession, OnlyTheLargeTechniqueIsKeptAtFullResolution) {
+    auto scene = smallScene();
+    RenderSession session(2);
+    TechniqueImageRequest req;
+    req.thumbnails = {{1, 2}, {2, 1}};
+    req.factor = 4;
+    req.large = Technique{1, 2};
+    session.requestTechniqueImages(req);  // before the scene: from the first iteration on
+    session.setScene(scene, settings(3));
+    session.setTarget(3, 0);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    auto snap = session.snapshot();
+    ASSERT_TRUE(snap->large.has_value());
+    EXPECT_EQ(snap->large->factor, 1);
+    EXPECT_EQ(snap->large->spp, 3u);
+    ASSERT_EQ(snap->thumbnails.size(), 2u);
+    EXPECT_EQ(snap->thumbnails[1].spp, 3u);
+    const size_t slots = size_t(snap->plan->slotCount());
+    EXPECT_EQ(snap->stats.techniqueBytes, (24 * 24 + slots * 6 * 6) * 8 * sizeof(float));
+
+    req.large = Technique{2, 1};
+    session.requestTechniqueImages(req);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    snap = session.snapshot();
+    ASSERT_TRUE(snap->large.has_value());
+    EXPECT_EQ(snap->large->factor, 4);
+    EXPECT_EQ(snap->large->spp, 3u);
+    const Image& thumb = snap->thumbnails[1].image;
+    ASSERT_EQ(snap->large->image.width, 24);
+    for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 24; ++x) EXPECT_EQ(snap->large->image.at(x, y).y, thumb.at(x / 4, y / 4).y);
+
+    session.setTarget(5, 0);  // rendering on: (2,1) accumulates at full resolution from here
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    snap = session.snapshot();
+    EXPECT_EQ(snap->large->factor, 1);
+    EXPECT_EQ(snap->large->spp, 2u);
+    EXPECT_EQ(snap->thumbnails[1].spp, 5u);
 }
 
 TEST(RenderSession, DownsampleAveragesPartialBlocks) {
