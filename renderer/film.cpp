@@ -13,6 +13,7 @@ Film::Film(int width, int height, const TechniquePlan* plan, bool techniqueImage
     slots_ = plan ? plan->slotCount() : 0;
     counters_ = std::make_unique<Counter[]>(size_t(slots_) + 1);
     full_.resize(size_t(slots_));
+    fullData_.assign(size_t(slots_), nullptr);
     fullStart_.assign(size_t(slots_), 0);
     if (techniqueImages_) setTechniqueResolution(TechniqueResolution::allFull(slots_));
 }
@@ -39,6 +40,8 @@ void Film::setTechniqueResolution(const TechniqueResolution& r) {
     resolution_ = r;
     resolution_.thumbnailFactor = f;
     resolution_.full.resize(size_t(slots_), false);
+    for (int slot = 0; slot < slots_; ++slot) fullData_[size_t(slot)] = full_[size_t(slot)].data();
+    thumbData_ = thumb_.data();
 }
 
 namespace {
@@ -60,21 +63,23 @@ void addTo(float* image, const Rgb& weighted) {
 }
 }  // namespace
 
-// Film pixel p = (x, y): its own pixel at full resolution, its block's
-// pixel at thumbnail resolution.
-void Film::addTechnique(int slot, size_t p, int x, int y, const Rgb& weighted, const Rgb& unweighted, float weight) {
-    if (float* f = full_[size_t(slot)].data()) addTo(f + p * 8, weighted, unweighted, weight);
-    const int tf = thumbFactor();
-    if (tf > 1) {
-        const size_t q = (size_t(slot) * thumbH_ + size_t(y / tf)) * thumbW_ + size_t(x / tf);
-        addTo(thumb_.data() + q * 8, weighted, unweighted, weight);
+// Film pixel p: its own pixel at full resolution, its block's pixel at
+// thumbnail resolution.
+[[gnu::always_inline]] inline void Film::addTechnique(int slot, size_t p, const Rgb& weighted, const Rgb& unweighted,
+                                                      float weight) {
+    if (float* f = fullData_[size_t(slot)]) addTo(f + p * 8, weighted, unweighted, weight);
+    if (thumbData_) {
+        const uint32_t tf = uint32_t(thumbFactor()), x = uint32_t(p % uint32_t(width_)),
+                       y = uint32_t(p / uint32_t(width_));
+        const size_t q = (size_t(slot) * thumbH_ + y / tf) * thumbW_ + x / tf;
+        addTo(thumbData_ + q * 8, weighted, unweighted, weight);
     }
 }
 
 void Film::addOwnPixel(const Contribution& c) {
     const size_t p = size_t(c.y) * width_ + c.x;
     addTo(&current_[p * 3], c.weighted);
-    if (techniqueImages_ && c.slot >= 0) addTechnique(c.slot, p, c.x, c.y, c.weighted, c.unweighted, c.weight);
+    if (techniqueImages_ && c.slot >= 0) addTechnique(c.slot, p, c.weighted, c.unweighted, c.weight);
 }
 
 Splat Film::toSplat(const Contribution& c) const {
@@ -82,12 +87,10 @@ Splat Film::toSplat(const Contribution& c) const {
 }
 
 void Film::addSplats(const std::vector<Splat>& splats, size_t begin, size_t end) {
-    const uint32_t w = uint32_t(width_);
     for (const Splat& s : splats) {
         if (s.pixel < begin || s.pixel >= end) continue;
         addTo(&splat_[size_t(s.pixel) * 3], s.weighted);
-        if (techniqueImages_ && s.slot >= 0)
-            addTechnique(s.slot, s.pixel, int(s.pixel % w), int(s.pixel / w), s.weighted, s.unweighted, s.weight);
+        if (techniqueImages_ && s.slot >= 0) addTechnique(s.slot, s.pixel, s.weighted, s.unweighted, s.weight);
     }
 }
 

@@ -107,7 +107,9 @@ private:
     int thumbFactor() const { return resolution_.thumbnailFactor; }
     enum class Source { None, Full, Thumbnail };
     Source source(int slot, int factor) const;
-    void addTechnique(int slot, size_t p, int x, int y, const Rgb& weighted, const Rgb& unweighted, float weight);
+    std::vector<float*> fullData_;  // full_[slot].data(), for the hot path
+    float* thumbData_ = nullptr;    // thumb_.data()
+    void addTechnique(int slot, size_t p, const Rgb& weighted, const Rgb& unweighted, float weight);
     Image fromThumbnails(int slot, TechniqueImage kind, int factor) const;
     struct Counter {
         std::atomic<uint64_t> nan{0}, inf{0}, negative{0};
