@@ -148,12 +148,19 @@ TEST_F(GridTest, WeightThumbnailsUseViridisAndStayInZeroOne) {
     ASSERT_TRUE(d.snap->large.has_value());
     const Image& w = d.snap->large->image;
     Rect th = d.layout.thumbnail(2, 1);  // (1,2)
+    const TechniqueSnapshot* t12 = nullptr;
+    for (const TechniqueSnapshot& t : d.snap->thumbnails)
+        if (t.st == Technique{1, 2}) t12 = &t;
+    ASSERT_NE(t12, nullptr);
     for (int y = 0; y < 12; y += 3)
         for (int x = 0; x < 12; x += 3) {
-            float m = (w.at(2 * x, 2 * y).x + w.at(2 * x + 1, 2 * y).x + w.at(2 * x, 2 * y + 1).x +
-                       w.at(2 * x + 1, 2 * y + 1).x) /
-                      4.f;
+            // The block's weight sum over its sample count: at most the largest
+            // per-pixel mean weight of its 2x2 pixels.
+            float m = t12->image.at(x, y).x;
+            float largest = std::max(std::max(w.at(2 * x, 2 * y).x, w.at(2 * x + 1, 2 * y).x),
+                                     std::max(w.at(2 * x, 2 * y + 1).x, w.at(2 * x + 1, 2 * y + 1).x));
             ASSERT_GE(m, 0.f);
+            ASSERT_LE(m, largest + 1e-5f);
             ASSERT_LE(m, 1.f + 1e-5f);
             Rgb c = viridis(m);
             const uint8_t* p = d.shot.at(int(th.x0) + x, int(th.y0) + y);
