@@ -37,6 +37,8 @@ struct Row {
 const std::vector<Row> kRows = {
     {{"bpt --rr", Algorithm::BPT, true, false, true}, "bpt"},
     {{"bpt --rr, technique images", Algorithm::BPT, true, true, false}, "bpt"},
+    {{"bpt --rr, technique thumbnails", Algorithm::BPT, true, true, false, 8}, "bpt"},
+    {{"bpt --rr, thumbnails + 1 full", Algorithm::BPT, true, true, false, 8, true}, "bpt"},
     {{"pt --rr", Algorithm::PT, true, false, true}, "pt"},
     {{"bpt (no rr)", Algorithm::BPT, false, false, false}, ""},
     {{"bpt (no rr), technique images", Algorithm::BPT, false, true, false}, ""},
@@ -98,6 +100,7 @@ void pathlabRow(const Options& o, const Row& row, const std::string& scene, Samp
     s.v[k + " samples/s"].push_back(r.samplesPerSecond * 1e-6);  // M
     s.v[k + " rays/s"].push_back(r.raysPerSecond * 1e-6);
     s.v[k + " peak MB"].push_back(r.peakMB);
+    s.v[k + " technique MB"].push_back(r.techniqueMB);
     if (!row.config.bareLoop) return;
     if (r.bareClosest + r.bareShadow != r.rays || r.bareShadow != r.shadowRays)
         throw std::runtime_error("the bare loop traced other counts than the render's");
@@ -131,15 +134,15 @@ void oneRun(const Options& o, Samples& s) {
 }
 
 void printThroughput(const Options& o, const Samples& s) {
-    std::printf("\n%-30s %-22s %-22s %-22s %-18s %-20s\n", "configuration", "seconds", "M samples/s", "M rays/s",
-                "peak MB", "vs SmallVCM");
+    std::printf("\n%-30s %-22s %-22s %-22s %-18s %-18s %-20s\n", "configuration", "seconds", "M samples/s", "M rays/s",
+                "peak MB", "technique MB", "vs SmallVCM");
     for (const Row& row : kRows) {
         const std::string k = o.scene + "|" + row.config.name;
         std::string ratio = row.smallvcm.empty() ? "" : cell(s(row.config.name + " ratio"), "%.2fx", o.runs);
-        std::printf("%-30s %-22s %-22s %-22s %-18s %-20s\n", row.config.name.c_str(),
+        std::printf("%-30s %-22s %-22s %-22s %-18s %-18s %-20s\n", row.config.name.c_str(),
                     cell(s(k + " seconds"), "%.2f", o.runs).c_str(), cell(s(k + " samples/s"), "%.3f", o.runs).c_str(),
                     cell(s(k + " rays/s"), "%.2f", o.runs).c_str(), cell(s(k + " peak MB"), "%.0f", o.runs).c_str(),
-                    ratio.c_str());
+                    cell(s(k + " technique MB"), "%.1f", o.runs).c_str(), ratio.c_str());
     }
 }
 
@@ -180,7 +183,8 @@ void printRays(const Options& o, const Samples& s) {
         1 << 16);
     std::printf("%-18s %-12s %-10s %-20s %-20s %-16s %-20s %-16s\n", "scene", "config", "shadow %", "PathLab M rays/s",
                 "bare 1-ray M rays/s", "fraction", "bare 1M M rays/s", "fraction");
-    std::vector<std::pair<std::string, const Row*>> list = {{o.scene, &kRows[0]}, {o.scene, &kRows[2]}};
+    std::vector<std::pair<std::string, const Row*>> list = {{o.scene, &kRows[0]},
+                                                            {o.scene, &kRows[4]}};  // bpt --rr, pt --rr
     for (const std::string& sc : o.rayScenes) list.push_back({sc, &kRows[0]});
     for (auto& [scene, row] : list) {
         const std::string k = scene + "|" + row->config.name;
@@ -241,9 +245,12 @@ void throughput(const Options& o) {
     printSmallVcm(o, s);
     printVcm(o, s);
     printRays(o, s);
-    const std::string on = o.scene + "|" + kRows[1].config.name, off = o.scene + "|" + kRows[0].config.name;
-    std::printf("\ntechnique images on / off (bpt --rr): %.2f of the throughput\n",
-                s(on + " samples/s").median / s(off + " samples/s").median);
+    const std::string off = o.scene + "|" + kRows[0].config.name;
+    for (int i = 1; i <= 3; ++i) {  // the technique image rows against bpt --rr
+        const std::string on = o.scene + "|" + kRows[size_t(i)].config.name;
+        std::printf("%s%s / off: %.2f of the throughput\n", i == 1 ? "\n" : "", kRows[size_t(i)].config.name.c_str(),
+                    s(on + " samples/s").median / s(off + " samples/s").median);
+    }
 }
 
 // Bad input: exit code 2; a failed run (SmallVCM or a configuration): 1.

@@ -31,6 +31,12 @@ PathLabRun renderInChild(const PathLabConfig& c, const std::string& sceneName, i
     st.russianRoulette = c.russianRoulette;
     st.maxLength = 10;
     ProgressiveRenderer r(scene, st, c.techniqueImages, threads);
+    if (c.thumbnailFactor > 1) {
+        TechniqueResolution res{c.thumbnailFactor, {}};
+        if (c.oneFull) res.full.assign(size_t(r.integrator().plan().slotCount()), false);
+        if (c.oneFull) res.full[size_t(r.integrator().plan().slot(1, 2))] = true;
+        r.setTechniqueResolution(res);
+    }
     r.renderIteration();  // warm-up: page in buffers, spin up threads
     r.reset();
     for (int i = 0; i < spp; ++i) r.renderIteration();
@@ -44,6 +50,7 @@ PathLabRun renderInChild(const PathLabConfig& c, const std::string& sceneName, i
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     run.peakMB = u.ru_maxrss / 1024.0;  // before the bare loop's ray pool
+    run.techniqueMB = double(r.film().techniqueBytes()) / 1e6;
     if (c.bareLoop) timeBareLoop(scene, st, threads, run);
     return run;
 }

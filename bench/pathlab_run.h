@@ -12,12 +12,15 @@ struct PathLabConfig {
     std::string name;
     Algorithm algorithm = Algorithm::BPT;
     bool russianRoulette = true, techniqueImages = false;
-    bool bareLoop = false;  // also time the bare Embree loop over the same rays
+    bool bareLoop = false;    // also time the bare Embree loop over the same rays
+    int thumbnailFactor = 1;  // > 1: technique images at thumbnail resolution (the GUI's grid: 8 at 512x512)
+    bool oneFull = false;     // and (1,2) at full resolution too (a grid cell opened large)
 };
 
 struct PathLabRun {
     int spp = 0;
     double seconds = 0, samplesPerSecond = 0, raysPerSecond = 0, peakMB = 0;
+    double techniqueMB = 0;             // the film's technique buffers
     uint64_t rays = 0, shadowRays = 0;  // the renderer's counts (shadowRays: the connections')
     // The bare loop over the same counts (0 without it): one ray per call, and 1M streams.
     uint64_t bareClosest = 0, bareShadow = 0;
