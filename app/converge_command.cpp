@@ -377,7 +377,7 @@ Subcommand addConvergeCommand(CLI::App& cli) {
                          "REF.exr from 'pathlab reference' (default: the scene's closed form)");
     converge
         ->add_option("--algos", c.algos,
-                     "configurations: pt, lt, bpt[:balance|power|uniform|rr|explicit|sobol|mask=LIST]")
+                     "configurations: pt, lt, bpt, ppm, bpm, vcm[:balance|power|uniform|rr|explicit|sobol|mask=LIST]")
         ->capture_default_str();
     auto* time = converge->add_option("--time", o.seconds, "wall-clock seconds per run and configuration")
                      ->check(CLI::PositiveNumber);

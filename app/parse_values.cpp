@@ -23,10 +23,4 @@ glm::ivec2 parsePixel(const std::string& text, const std::string& option) {
     return p;
 }
 
-std::map<std::string, Algorithm> algorithmNames() {
-    std::map<std::string, Algorithm> names;
-    for (Algorithm a : kAlgorithms) names[algorithmName(a)] = a;
-    return names;
-}
-
 }  // namespace pl::app

@@ -24,6 +24,10 @@ glm::ivec2 parsePixel(const std::string& text, const std::string& option);
 
 // Every algorithm by its name ("pt", "lt", "bpt", "ppm", "bpm", "vcm"), for
 // the flag, state-file and tour readers.
-std::map<std::string, Algorithm> algorithmNames();
+inline std::map<std::string, Algorithm> algorithmNames() {
+    std::map<std::string, Algorithm> names;
+    for (Algorithm a : kAlgorithms) names[algorithmName(a)] = a;
+    return names;
+}
 
 }  // namespace pl::app

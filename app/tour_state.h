@@ -29,7 +29,7 @@ struct StepSetup {
     std::string displayMode = "srgb";  // srgb, gamma2.2, linear, false-colour
 };
 
-// Throws std::runtime_error("'render.algorithm': unknown value 'x' (use bpt, lt, pt)")
+// Throws std::runtime_error("'render.algorithm': unknown value 'x' (use bpm, bpt, lt, ppm, pt, vcm)")
 // naming the field, as stateFromJson does.
 StepSetup stepSetup(const nlohmann::json& state);
 

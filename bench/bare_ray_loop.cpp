@@ -27,35 +27,48 @@ void traceRange(const std::vector<RayT>& pool, uint64_t begin, uint64_t end, boo
     }
 }
 
-void traceClosest(RTCScene scene, const RayPool& pool, uint64_t b, uint64_t e, bool streams, Counts& c) {
+Vec3 origin(const RTCRay& r) { return {r.org_x, r.org_y, r.org_z}; }
+Vec3 direction(const RTCRay& r) { return {r.dir_x, r.dir_y, r.dir_z}; }
+
+// The Embree query, then the scene's few analytic spheres as Scene::intersect tests them.
+void traceClosest(const Scene& scene, const RayPool& pool, uint64_t b, uint64_t e, bool streams, Counts& c) {
     traceRange(pool.closest, b, e, streams, [&](RTCRayHit* rays, unsigned n, bool s) {
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
         if (s)
-            rtcIntersect1M(scene, &ctx, rays, n, sizeof(RTCRayHit));
+            rtcIntersect1M(scene.embreeScene(), &ctx, rays, n, sizeof(RTCRayHit));
         else
-            for (unsigned j = 0; j < n; ++j) rtcIntersect1(scene, &ctx, &rays[j]);
-        for (unsigned j = 0; j < n; ++j) c.hits += rays[j].hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            for (unsigned j = 0; j < n; ++j) rtcIntersect1(scene.embreeScene(), &ctx, &rays[j]);
+        for (unsigned j = 0; j < n; ++j) {
+            RTCRay& r = rays[j].ray;
+            const bool sphere =
+                scene.directSpheres() && scene.directSphereNearest(origin(r), direction(r), r.tnear, r.tfar);
+            c.hits += sphere || rays[j].hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        }
         c.closest += n;
     });
 }
 
-void traceShadow(RTCScene scene, const RayPool& pool, uint64_t b, uint64_t e, bool streams, Counts& c) {
+void traceShadow(const Scene& scene, const RayPool& pool, uint64_t b, uint64_t e, bool streams, Counts& c) {
     traceRange(pool.shadow, b, e, streams, [&](RTCRay* rays, unsigned n, bool s) {
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
         if (s)
-            rtcOccluded1M(scene, &ctx, rays, n, sizeof(RTCRay));
+            rtcOccluded1M(scene.embreeScene(), &ctx, rays, n, sizeof(RTCRay));
         else
-            for (unsigned j = 0; j < n; ++j) rtcOccluded1(scene, &ctx, &rays[j]);
-        for (unsigned j = 0; j < n; ++j) c.blocked += rays[j].tfar < 0.f;
+            for (unsigned j = 0; j < n; ++j) rtcOccluded1(scene.embreeScene(), &ctx, &rays[j]);
+        for (unsigned j = 0; j < n; ++j) {
+            const RTCRay& r = rays[j];
+            c.blocked += r.tfar < 0.f ||
+                         (scene.directSpheres() && scene.directSphereBlocks(origin(r), direction(r), r.tnear, r.tfar));
+        }
         c.shadow += n;
     });
 }
 
 }  // namespace
 
-BareLoopResult traceBareLoop(RTCScene scene, const RayPool& pool, uint64_t closest, uint64_t shadow, int threads,
+BareLoopResult traceBareLoop(const Scene& scene, const RayPool& pool, uint64_t closest, uint64_t shadow, int threads,
                              bool streams) {
     if ((closest > 0 && pool.closest.empty()) || (shadow > 0 && pool.shadow.empty()))
         throw std::invalid_argument("bare ray loop: no recorded rays of a kind to trace");

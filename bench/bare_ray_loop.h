@@ -1,10 +1,12 @@
 // A bare Embree loop: the same number of closest-hit and occlusion rays as a
 // render counted, replayed from a RayPool (no random numbers, no shading),
-// on the render's own Embree scene, in parallel with oneTBB. The rays/s it
-// reaches is what PathLab's ray rate is compared with.
+// on the render's own Embree scene (plus the few analytic spheres the scene
+// tests itself, in the same way: Scene::directSpheres), in parallel with
+// oneTBB. The rays/s it reaches is what PathLab's ray rate is compared with.
 #pragma once
 #include <cstdint>
 #include "ray_pool.h"
+#include "renderer/scene.h"
 
 namespace pl::bench {
 
@@ -19,7 +21,7 @@ struct BareLoopResult {
 // pool (rtcIntersect1 / rtcOccluded1, one ray per call as the renderer casts them,
 // or rtcIntersect1M / rtcOccluded1M over blocks of 64 rays when `streams`).
 // threads = 0: all cores. The pool must not be empty for a kind it is asked to trace.
-BareLoopResult traceBareLoop(RTCScene scene, const RayPool& pool, uint64_t closest, uint64_t shadow, int threads,
+BareLoopResult traceBareLoop(const Scene& scene, const RayPool& pool, uint64_t closest, uint64_t shadow, int threads,
                              bool streams);
 
 }  // namespace pl::bench

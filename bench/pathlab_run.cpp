@@ -16,8 +16,8 @@ constexpr int kPoolSamples = 1 << 16;  // samples whose rays the bare loop repla
 void timeBareLoop(const Scene& scene, const RenderSettings& settings, int threads, PathLabRun& run) {
     const RayPool pool = recordRayPool(scene, settings, kPoolSamples, 7);
     const uint64_t closest = run.rays - run.shadowRays;
-    BareLoopResult one = traceBareLoop(scene.embreeScene(), pool, closest, run.shadowRays, threads, false);
-    BareLoopResult streams = traceBareLoop(scene.embreeScene(), pool, closest, run.shadowRays, threads, true);
+    BareLoopResult one = traceBareLoop(scene, pool, closest, run.shadowRays, threads, false);
+    BareLoopResult streams = traceBareLoop(scene, pool, closest, run.shadowRays, threads, true);
     run.bareClosest = one.closest;
     run.bareShadow = one.shadow;
     run.bareRaysPerSecond = one.raysPerSecond();

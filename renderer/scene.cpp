@@ -415,6 +415,21 @@ bool Scene::occluded(const Vec3& o, const Vec3& d, float tMin, float tMax) const
 
 RTCSceneTy* Scene::embreeScene() const { return embree_->scene; }
 
+bool Scene::directSpheres() const { return embree_->directSpheres; }
+
+bool Scene::directSphereNearest(const Vec3& o, const Vec3& d, float tMin, float& tFar) const {
+    bool hit = false;
+    for (size_t i = 0; embree_->directSpheres && i < spheres.size(); ++i)
+        hit = sphereNearest(spheres[i], o, d, tMin, tFar) || hit;
+    return hit;
+}
+
+bool Scene::directSphereBlocks(const Vec3& o, const Vec3& d, float tMin, float tMax) const {
+    for (size_t i = 0; embree_->directSpheres && i < spheres.size(); ++i)
+        if (sphereBlocks(spheres[i], o, d, tMin, tMax)) return true;
+    return false;
+}
+
 float Scene::rayEpsilon(const Vec3& p) const {
     float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
     return rayEpsilon_ + 4e-7f * m;

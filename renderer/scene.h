@@ -98,6 +98,11 @@ public:
     size_t triangleCount() const;
     // The Embree scene (robust mode) every query above runs on, for a bare ray loop to compare with.
     RTCSceneTy* embreeScene() const;
+    // A few spheres are not in that scene: intersect() and occluded() test
+    // them directly after (before) the BVH. A bare loop does the same with these.
+    bool directSpheres() const;
+    bool directSphereNearest(const Vec3& o, const Vec3& d, float tMin, float& tFar) const;  // shortens tFar
+    bool directSphereBlocks(const Vec3& o, const Vec3& d, float tMin, float tMax) const;
 
 private:
     void addMeshLights(Vec3& lo, Vec3& hi);

@@ -30,7 +30,7 @@ void expectCountsTraced(Algorithm a) {
     ASSERT_GT(closest, 0u);
     const RayPool pool = recordRayPool(scene, settings(a), 500, 3);
     for (bool streams : {false, true}) {
-        BareLoopResult res = traceBareLoop(scene.embreeScene(), pool, closest, shadow, 2, streams);
+        BareLoopResult res = traceBareLoop(scene, pool, closest, shadow, 2, streams);
         EXPECT_EQ(res.closest, closest);
         EXPECT_EQ(res.shadow, shadow);
     }
@@ -52,7 +52,7 @@ TEST(BenchRayLoop, ReplaysTheRenderersRays) {
     uint64_t occluded = 0;
     for (bool v : pool.shadowVisible) occluded += !v;
     ASSERT_GT(occluded, 0u);
-    BareLoopResult res = traceBareLoop(scene.embreeScene(), pool, pool.closest.size(), pool.shadow.size(), 2, false);
+    BareLoopResult res = traceBareLoop(scene, pool, pool.closest.size(), pool.shadow.size(), 2, false);
     EXPECT_GE(double(res.hits), 0.995 * double(pool.closest.size()));
     EXPECT_NEAR(double(res.blocked), double(occluded), 0.001 * double(pool.shadow.size()));
 }

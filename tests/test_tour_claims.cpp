@@ -143,9 +143,10 @@ TEST(BuiltinTours, LoadAndFollowTheLecture) {
     ASSERT_NE(std::find(names.begin(), names.end(), "mis"), names.end());
     const Tour lecture = findTour("lecture");
     EXPECT_GE(lecture.steps.size(), 15u);
-    // In the lecture's order: importance first, the limits of local sampling last.
+    // In the lecture's order: importance first, the limits of local sampling and the way out last.
     EXPECT_NE(lecture.steps.front().title.find("measurement equation"), std::string::npos);
-    EXPECT_NE(lecture.steps[lecture.steps.size() - 2].title.find("Limits of local path sampling"), std::string::npos);
+    EXPECT_NE(lecture.steps[lecture.steps.size() - 3].title.find("Limits of local path sampling"), std::string::npos);
+    EXPECT_NE(lecture.steps.back().title.find("vertex merging"), std::string::npos);
     int claims = 0;
     for (const TourStep& s : lecture.steps) claims += int(s.claims.size());
     EXPECT_GE(claims, 30);
