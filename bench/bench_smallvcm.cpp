@@ -45,13 +45,6 @@ const std::vector<Row> kRows = {
     {{"pt (no rr)", Algorithm::PT, false, false, false}, ""},
 };
 
-// PathLab's algorithm of this name, if it has one (the VCM row waits for "vcm").
-std::optional<Algorithm> pathlabAlgorithm(const std::string& name) {
-    for (int i = 0; i < 16; ++i)
-        if (name == algorithmName(Algorithm(i))) return Algorithm(i);
-    return std::nullopt;
-}
-
 struct Options {
     int spp = 16, threads = 0, runs = 1;
     std::string scene = "cornell-smallvcm", smallvcm, reference, workDir, imageDir;
@@ -120,7 +113,13 @@ void oneRun(const Options& o, Samples& s) {
         smallvcmRun(o, row.smallvcm, s);
         done[row.smallvcm] = true;
     }
-    if (!o.smallvcm.empty() && o.vcm) smallvcmRun(o, "vcm", s);
+    if (o.vcm) {  // vertex connection and merging, both at their default radius schedules
+        std::fprintf(stderr, "pathlab-bench: %s, vcm --rr ...\n", o.scene.c_str());  // progress
+        const PathLabRun r = runPathLab({"vcm --rr", Algorithm::VCM, true, false, false}, o.scene, o.spp, o.threads);
+        s.v["pathlab vcm s/iteration"].push_back(r.seconds / o.spp);
+        s.v["pathlab vcm peak MB"].push_back(r.peakMB);
+        if (!o.smallvcm.empty()) smallvcmRun(o, "vcm", s);
+    }
     for (const std::string& scene : o.rayScenes) pathlabRow(o, kRows[0], scene, s);
     // Ratios within this run (PathLab's and SmallVCM's runs alternate).
     const size_t run = s.v[o.scene + "|" + kRows[0].config.name + " samples/s"].size() - 1;
@@ -164,14 +163,17 @@ void printSmallVcm(const Options& o, const Samples& s) {
     }
 }
 
-// VCM: PathLab's time per iteration against SmallVCM's, once PathLab has a "vcm" algorithm.
+// VCM: PathLab's time per iteration against SmallVCM's (--vcm).
 void printVcm(const Options& o, const Samples& s) {
     const bool theirs = s.has("smallvcm vcm s/iteration");
     const std::string smallvcm = theirs ? cell(s("smallvcm vcm s/iteration"), "%.3f", o.runs)
                                  : o.smallvcm.empty() && kStoredVcmSecondsPerIteration > 0
                                      ? std::to_string(kStoredVcmSecondsPerIteration) + " (stored)"
                                      : "not run (--smallvcm PATH --vcm)";
-    const std::string ours = pathlabAlgorithm("vcm") ? "(not yet measured by pathlab-bench)" : "n/a";
+    const std::string ours = s.has("pathlab vcm s/iteration")
+                                 ? cell(s("pathlab vcm s/iteration"), "%.3f", o.runs) + " (peak " +
+                                       cell(s("pathlab vcm peak MB"), "%.0f", o.runs) + " MB)"
+                                 : "not run (--vcm)";
     std::printf("\nvcm, s per iteration: PathLab %s, SmallVCM %s\n", ours.c_str(), smallvcm.c_str());
 }
 

@@ -282,7 +282,8 @@ ClassroomScene sds() {
         "directly (light, glass, glass, floor, eye) comes from light tracing and s>=2. Its reflection in the mirror "
         "(light, S, S, floor, mirror, eye) cannot be sampled by any (s,t): s=0 needs to hit the point light "
         "(a delta), t=0 to hit the pinhole (a delta), and every other technique would connect at a specular vertex "
-        "(the glass or the mirror). The mirror shows the floor but no caustic, in every algorithm; "
+        "(the glass or the mirror). The mirror shows the floor but no caustic under PT, LT and BPT; vertex merging "
+        "(ppm, bpm, vcm) finds it; "
         "`pathlab scenes --techniques sds` lists L S S D S E among the path classes no technique can sample.";
     const int floorM = addMaterial(sc, diffuse("floor", Rgb(0.6f)));
     const int wall = addMaterial(sc, diffuse("back wall", Rgb(0.5f)));
