@@ -15,7 +15,7 @@ TechniqueResolution techniqueResolution(const TechniqueImageRequest& request, co
     r.thumbnailFactor = std::max(1, request.factor);
     r.full.assign(size_t(plan.slotCount()), false);
     auto full = [&](const Technique& t) {
-        if (plan.active(t.s, t.t)) r.full[size_t(plan.slot(t.s, t.t))] = true;
+        if (const int slot = plan.slotOf(t); slot >= 0) r.full[size_t(slot)] = true;  // (s,t) or a merging cell
     };
     if (request.large) full(*request.large);
     for (const Technique& t : request.fullResolution) full(t);

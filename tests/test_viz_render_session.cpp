@@ -127,6 +127,30 @@ TEST(RenderSession, OnlyTheLargeTechniqueIsKeptAtFullResolution) {
     EXPECT_EQ(snap->thumbnails[1].spp, 5u);
 }
 
+// VCM: a merging cell opened large is kept at full resolution too.
+TEST(RenderSession, AMergingCellOpenedLargeIsAtFullResolution) {
+    auto scene = smallScene();
+    RenderSession session(2);
+    TechniqueImageRequest req;
+    req.thumbnails = {{1, 2}, Technique::mergeCell(2)};
+    req.factor = 4;
+    req.large = Technique::mergeCell(2);
+    session.requestTechniqueImages(req);
+    RenderSettings st = settings(3);
+    st.algorithm = Algorithm::VCM;
+    session.setScene(scene, st);
+    session.setTarget(2, 0);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    auto snap = session.snapshot();
+    ASSERT_TRUE(snap->large.has_value());
+    EXPECT_EQ(snap->large->st, Technique::mergeCell(2));
+    EXPECT_EQ(snap->large->factor, 1);
+    EXPECT_EQ(snap->large->spp, 2u);
+    ASSERT_EQ(snap->thumbnails.size(), 2u);
+    EXPECT_EQ(snap->thumbnails[1].st, Technique::mergeCell(2));
+    EXPECT_EQ(snap->thumbnails[1].factor, 4);
+}
+
 TEST(RenderSession, DownsampleAveragesPartialBlocks) {
     Image img(3, 1);
     img.set(0, 0, Rgb(1.f));
