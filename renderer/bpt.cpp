@@ -2,6 +2,7 @@
 #include "bpt_context.h"
 #include <limits>
 #include "path_recorder.h"
+#include "light_start.h"
 #include "random_walk.h"
 #include "vertex_merging.h"
 
@@ -89,29 +90,11 @@ void BidirectionalIntegrator::walkFromLight(Sampler& rng, Context& ctx) const {
     const int nL = plan_.maxLightVertices();
     y.reserve(size_t(nL) + 1);  // references to earlier vertices stay valid
     if (nL == 0) return;
-    // y0: a light picked by power, a point and a direction on it.
-    float pick;
-    const int li = scene_.pickLight(rng.next(), pick);
-    const Light& light = scene_.lights[size_t(li)];
-    const Vec2 uPos = rng.next2D(), uDir = rng.next2D();
-    EmissionSample e = emit(light, scene_.bounds(), uPos.x, uPos.y, uDir.x, uDir.y);
-    if (!(e.emissionPdfW > 0.f)) return;
-    PathVertex& y0 = y.emplace_back();
-    y0.kind = VertexKind::Light;
-    y0.p = e.position;
-    y0.n = y0.ns = e.normal;
-    y0.light = li;
-    y0.infinite = !light.isFinite();
-    y0.pdfFwd = pick * e.emissionPosPdf;
-    y0.beta = Rgb(1.f / y0.pdfFwd);  // Le is applied by the technique that uses y0
-
     WalkRay ray;
-    ray.beta = e.energy / (pick * e.emissionPdfW);
-    ray.dir = e.direction;
-    ray.origin = e.position;
-    ray.originN = light.isArea() ? e.normal : Vec3(0.f);  // the surface the ray leaves (0: none)
-    ray.tMin = light.isArea() ? scene_.rayEpsilon(ray.origin) : 0.f;
-    ray.pdfW = e.emissionPdfW / e.emissionPosPdf;  // direction (or disk) density
+    LightStart start;
+    if (!startLightSubpath(scene_, rng, y, ray, start)) return;
+    const Light& light = scene_.lights[size_t(start.light)];
+    const float pick = start.pick;
     const WalkSettings ws{TransportMode::Importance, nL, light.isDelta(), settings_.russianRoulette};
     LightWalk events(*this, ctx, light, pick);
     ctx.sc.rays += randomWalk(scene_, recursiveMis_, ws, rng, ray, y, events);

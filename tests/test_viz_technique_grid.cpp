@@ -73,6 +73,24 @@ Drawn drawGrid(const std::string& techniques, Film::TechniqueImage kind, Techniq
     return d;
 }
 
+// Each pixel of the 12x12 thumbnail `th` in `shot` is sRGB(mean of a 2x2
+// block of `full`); returns how many are lit.
+int expectBlockMeans(const Rgba8Image& shot, const Rect& th, const Image& full) {
+    int lit = 0;
+    for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 12; ++x) {
+            Rgb m = (full.at(2 * x, 2 * y) + full.at(2 * x + 1, 2 * y) + full.at(2 * x, 2 * y + 1) +
+                     full.at(2 * x + 1, 2 * y + 1)) /
+                    4.f;
+            const uint8_t* p = shot.at(int(th.x0) + x, int(th.y0) + y);
+            EXPECT_NEAR(p[0], srgbByte(m.x), 1) << x << "," << y;
+            EXPECT_NEAR(p[1], srgbByte(m.y), 1) << x << "," << y;
+            EXPECT_NEAR(p[2], srgbByte(m.z), 1) << x << "," << y;
+            lit += p[0] + p[1] + p[2] > 30;
+        }
+    return lit;
+}
+
 std::set<std::array<int, 3>> coloursIn(const Rgba8Image& img, const Rect& r) {
     std::set<std::array<int, 3>> out;
     for (int y = int(r.y0); y < int(r.y1); ++y)
@@ -103,18 +121,7 @@ TEST_F(GridTest, ThumbnailsAreTheTechniqueImagesDisabledAndImpossibleCellsAreMar
     // (2,1) is k = 2, s = 2: each thumbnail pixel = sRGB(mean of a 2x2 block).
     Rect th = d.layout.thumbnail(2, 2);
     ASSERT_EQ(int(th.width()), 12);
-    int lit = 0;
-    for (int y = 0; y < 12; ++y)
-        for (int x = 0; x < 12; ++x) {
-            Rgb m = (full.at(2 * x, 2 * y) + full.at(2 * x + 1, 2 * y) + full.at(2 * x, 2 * y + 1) +
-                     full.at(2 * x + 1, 2 * y + 1)) /
-                    4.f;
-            const uint8_t* p = d.shot.at(int(th.x0) + x, int(th.y0) + y);
-            EXPECT_NEAR(p[0], srgbByte(m.x), 1) << x << "," << y;
-            EXPECT_NEAR(p[1], srgbByte(m.y), 1) << x << "," << y;
-            EXPECT_NEAR(p[2], srgbByte(m.z), 1) << x << "," << y;
-            lit += p[0] + p[1] + p[2] > 30;
-        }
+    const int lit = expectBlockMeans(d.shot, th, full);
     EXPECT_GT(lit, 20);  // light tracing's (2,1) lights the walls: not a black thumbnail
 
     // (1,2) is switched off: its cell shows the disabled colour (and the word "off"), no image.
@@ -207,18 +214,7 @@ TEST_F(GridTest, MergeColumnShowsTheMergingCellsImage) {
     const Image& full = d.snap->large->image;
     Rect th = d.layout.thumbnail(2, d.layout.mergeIndex());
     ASSERT_EQ(int(th.width()), 12);
-    int lit = 0;
-    for (int y = 0; y < 12; ++y)
-        for (int x = 0; x < 12; ++x) {
-            Rgb m = (full.at(2 * x, 2 * y) + full.at(2 * x + 1, 2 * y) + full.at(2 * x, 2 * y + 1) +
-                     full.at(2 * x + 1, 2 * y + 1)) /
-                    4.f;
-            const uint8_t* p = d.shot.at(int(th.x0) + x, int(th.y0) + y);
-            EXPECT_NEAR(p[0], srgbByte(m.x), 1) << x << "," << y;
-            EXPECT_NEAR(p[1], srgbByte(m.y), 1) << x << "," << y;
-            EXPECT_NEAR(p[2], srgbByte(m.z), 1) << x << "," << y;
-            lit += p[0] + p[1] + p[2] > 30;
-        }
+    const int lit = expectBlockMeans(d.shot, th, full);
     EXPECT_GT(lit, 10);  // merges light the box's walls at k = 2
     GridHit h = gridHit(d.layout, {th.x0 + 2, th.y0 + 2});
     EXPECT_EQ(h.kind, GridHit::Cell);
