@@ -5,7 +5,8 @@
 # reader for PATHLAB_FUZZ_TOUR_SECONDS (default 20). Seeds: the malformed glTF
 # corpus (tests/gltf_corpus) and the classroom scenes; the state files in
 # tests/state_corpus; the built-in tours (assets/tours). Builds into
-# build-fuzz/ (override with PATHLAB_FUZZ_BUILD). A crash leaves crash-* in
+# build-fuzz/ (override with PATHLAB_FUZZ_BUILD: scripts/test.sh passes its
+# sanitizer build, scripts/sanitizer_build.sh). A crash leaves crash-* in
 # that directory and exits non-zero; reproduce with:
 # build-fuzz/scenes/fuzz_gltf_loader FILE (or build-fuzz/app/fuzz_gui_state,
 # build-fuzz/app/fuzz_tour_parser).
@@ -15,10 +16,7 @@ seconds="${1:-60}"
 state_seconds="${2:-30}"
 build="${PATHLAB_FUZZ_BUILD:-build-fuzz}"
 bash scripts/install-deps.sh
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DPATHLAB_FUZZ=ON -DPATHLAB_GUI=ON -DPATHLAB_TESTS=OFF -DPATHLAB_BENCH=OFF >/dev/null
-cmake --build "$build" --target fuzz_gltf_loader fuzz_gui_state fuzz_tour_parser
+bash scripts/sanitizer_build.sh "$build" fuzz_gltf_loader fuzz_gui_state fuzz_tour_parser
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/corpus" "$work/state-corpus"

@@ -7,12 +7,12 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 (cd build && ctest --output-on-failure -j"$(nproc)")
 
-# Sanitizer build: no GUI, no benchmarks, only the tests below.
+# Sanitizer build (clang, ASan + UBSan), shared with the fuzz phase below:
+# only the tests below and, later, the fuzzers.
 SAN_TESTS="test_error_curve test_mis test_furnace test_agreement test_point_plane test_replay test_techniques test_chi2_bsdf test_chi2_lights test_gltf_corpus test_gltf_loader"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPATHLAB_SANITIZE=ON -DPATHLAB_GUI=OFF -DPATHLAB_BENCH=OFF >/dev/null
 targets=()
 for t in $SAN_TESTS; do [ -f "tests/$t.cpp" ] && targets+=("$t"); done
-cmake --build build-asan -j"$(nproc)" --target "${targets[@]}"
+bash scripts/sanitizer_build.sh build-asan "${targets[@]}"
 labels=$(IFS='|'; echo "${targets[*]}")
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j"$(nproc)" -L "^(${labels})\$")
 
@@ -31,5 +31,5 @@ echo "test.sh: the ThreadSanitizer phase took $((SECONDS - phase)) s"
 # The glTF loader, the GUI's state-file parser and the tour reader under
 # libFuzzer for a bounded time (clang, ASan + UBSan).
 phase=$SECONDS
-bash scripts/fuzz.sh 60 30 2>&1 | tail -n 30
+PATHLAB_FUZZ_BUILD=build-asan bash scripts/fuzz.sh 60 30 2>&1 | tail -n 30
 echo "test.sh: the fuzz phase took $((SECONDS - phase)) s; all of test.sh $SECONDS s"

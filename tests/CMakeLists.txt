@@ -23,6 +23,20 @@ foreach(src ${PATHLAB_TEST_SOURCES})
     target_link_libraries(${name} PRIVATE pathlab_tour PkgConfig::STB)
   endif()
   target_compile_definitions(${name} PRIVATE PATHLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PATHLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  # One precompiled header for all test binaries (GoogleTest and the headers
+  # most tests include), made by the first of them: the build parses it once.
+  if(NOT PATHLAB_TEST_PCH_OWNER)
+    set(PATHLAB_TEST_PCH_OWNER ${name})
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <cmath> <filesystem> <fstream> <sstream> <map> <set>
+                              <string> <vector> <functional> <algorithm> <memory>
+                              "${CMAKE_SOURCE_DIR}/renderer/progressive_renderer.h"
+                              "${CMAKE_SOURCE_DIR}/scenes/scene_library.h")
+  else()
+    target_precompile_headers(${name} REUSE_FROM ${PATHLAB_TEST_PCH_OWNER})
+  endif()
+  # GCC 12 takes std::string's inlined copies in the precompiled header for
+  # out-of-bounds writes and overflows (false positives it does not report in system headers).
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds> $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS ${name})
 endforeach()
 # The render-view tests once more on the OSMesa fallback (viz/headless_osmesa.cpp),
