@@ -38,18 +38,14 @@ bool parsePanel(const std::string& name, Panel& out) {
 std::string maskToString(const TechniqueMask& mask, int K) {
     std::string off, on;
     int nOff = 0, nOn = 0;
+    auto add = [&](const std::string& item, bool enabled) {
+        (enabled ? on : off) += (enabled ? "," : ",-") + item;
+        ++(enabled ? nOn : nOff);
+    };
     for (int k = 1; k <= K; ++k)
-        for (int s = 0; s <= k + 1; ++s) {
-            int t = k + 1 - s;
-            std::string item = "s" + std::to_string(s) + "t" + std::to_string(t);
-            if (mask.enabled(s, t)) {
-                on += "," + item;
-                ++nOn;
-            } else {
-                off += ",-" + item;
-                ++nOff;
-            }
-        }
+        for (int s = 0; s <= k + 1; ++s)
+            add("s" + std::to_string(s) + "t" + std::to_string(k + 1 - s), mask.enabled(s, k + 1 - s));
+    for (int k = 2; k <= K; ++k) add("m" + std::to_string(k), mask.mergeEnabled(k));  // the merging cells
     if (nOff == 0) return "all";
     if (nOn == 0) return "none";
     return nOff <= nOn ? "all" + off : "none" + on;

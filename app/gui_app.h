@@ -99,7 +99,7 @@ private:
     void sceneControls();
     void renderControls();
     bool renderMergeControls(RenderSettings& s);
-    void mergeCellHover(const TechniquePlan& plan, int k);
+    void mergeCellHover(const TechniquePlan& plan, int k, bool checkbox);
     void runControls();
     void displayControls();
     void referenceControls();

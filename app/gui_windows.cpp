@@ -567,6 +567,7 @@ void GuiApp::gridHover() {
     } else if (hit.kind == viz::GridHit::Row) {
         std::vector<Technique> list;
         for (int s = 0; s <= hit.k + 1; ++s) list.push_back({s, hit.k + 1 - s});
+        if (usesMerging(st_.settings.algorithm) && hit.k >= 2) list.push_back(Technique::mergeCell(hit.k));  // as kN
         ImGui::SetTooltip("k=%d: %s\n(a header switches its techniques off when any is on, else on)", hit.k,
                           toggleDescription(list).c_str());
         if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) toggleTechniques(list);
@@ -584,7 +585,7 @@ void GuiApp::gridHover() {
 void GuiApp::gridCellHover(const viz::GridHit& hit) {
     const int K = st_.settings.maxLength;
     TechniquePlan plan = uiPlan();
-    if (hit.merge) return mergeCellHover(plan, hit.k);
+    if (hit.merge) return mergeCellHover(plan, hit.k, hit.kind == viz::GridHit::Checkbox);
     Technique t{hit.s, hit.t};
     const TechniqueInfo& info = plan.info(t.s, t.t);
     nextHovered_ = t;
@@ -615,13 +616,16 @@ void GuiApp::gridCellHover(const viz::GridHit& hit) {
     }
 }
 
-// A merging cell: all merges of length k; a click opens it large.
-void GuiApp::mergeCellHover(const TechniquePlan& plan, int k) {
+// A merging cell: all merges of length k; a click on the box switches them
+// on/off (the techniques string's mK), elsewhere opens the cell large.
+void GuiApp::mergeCellHover(const TechniquePlan& plan, int k, bool checkbox) {
     const Technique m = Technique::mergeCell(k);
     nextHovered_ = m;
     std::string tip = techniqueName(m);
-    if (plan.mergeSlot(k) < 0) {
+    if (!plan.mergePossible()) {
         tip += "\nimpossible: merging needs a non-specular surface";
+    } else if (!plan.mergeEnabled(k)) {
+        tip += "\noff (click the box to switch it on: m" + std::to_string(k) + ")";
     } else {
         tip += "\nslot " + std::to_string(plan.mergeSlot(k)) +
                ": every merge of an eye vertex with the light vertices within the radius";
@@ -629,7 +633,14 @@ void GuiApp::mergeCellHover(const TechniquePlan& plan, int k) {
             if (pt == m) tip += "\ndropped: " + counterText(c);
     }
     ImGui::SetTooltip("%s", tip.c_str());
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && plan.mergeSlot(k) >= 0) st_.largeTechnique = m;
+    if (!ImGui::IsMouseClicked(ImGuiMouseButton_Left) || !plan.mergePossible()) return;
+    if (checkbox) {
+        TechniqueMask mask = TechniqueMask::parse(st_.settings.techniques, st_.settings.maxLength);
+        mask.setMerge(k, !mask.mergeEnabled(k));
+        setTechniques(mask);
+    } else if (plan.mergeSlot(k) >= 0) {
+        st_.largeTechnique = m;
+    }
 }
 
 // Error against time while a reference is loaded: the running configuration's

@@ -1,6 +1,8 @@
 // `pathlab inspect --pixel X,Y --sample I`: replays one sample of a pixel
 // (exactly as the render samples it) and prints its path record: every
-// technique with its visibility, MIS weight and f/p, or the whole record as JSON.
+// technique with its visibility, MIS weight and f/p, under PPM, BPM and VCM
+// every merge (the sample's iteration of light vertices is traced again
+// first), or the whole record as JSON.
 // With --find S,T it first looks for a sample (from --sample on) where
 // technique (s,t) contributes to the pixel; for t <= 1 that is another
 // pixel's sample whose splat lands here, and that sample is shown.
@@ -10,6 +12,7 @@
 #include "commands.h"
 #include "parse_values.h"
 #include "render_flags.h"
+#include "renderer/sample_replay.h"
 #include "analysis/pixel_samples.h"
 #include "io/render_output.h"
 #include "scenes/scene_library.h"
@@ -17,19 +20,42 @@
 
 namespace pl::app {
 
+namespace {
+void printFactors(const std::vector<FactorRecord>& factors) {
+    std::printf("      f/p =");
+    for (size_t i = 0; i < factors.size(); ++i)
+        std::printf("%s %s=(%.4g %.4g %.4g)", i ? " x" : "", factors[i].name.c_str(), factors[i].value.x,
+                    factors[i].value.y, factors[i].value.z);
+    std::printf("\n");
+}
+
+// Every merge at every eye vertex (PPM, BPM, VCM): the stored light vertex, its factors, weights and class.
+void printMerges(const PathRecord& rec) {
+    if (rec.merges.empty()) return;
+    std::printf("merges (radius r = %.6g):\n", rec.mergeRadius);
+    for (const MergeRecord& m : rec.merges) {
+        std::printf(
+            "  k%d merge y%d~%s (s=%d,t=%d) %-10s light subpath %u (pixel %d,%d) y%d at (%.4g %.4g %.4g) "
+            "d=%.4g kernel=%.6g w=%.6f (explicit %.6f) f/p=(%.4g %.4g %.4g) w f/p=(%.4g %.4g %.4g)%s\n",
+            m.k, m.s - 1, m.eyeVertex.c_str(), m.s, m.t, m.pathClass.c_str(), m.lightPath, m.lightPixelX, m.lightPixelY,
+            m.s - 1, m.position.x, m.position.y, m.position.z, m.distance, m.kernel, m.weight, m.weightExplicit,
+            m.unweighted.x, m.unweighted.y, m.unweighted.z, m.weighted.x, m.weighted.y, m.weighted.z,
+            m.inClass ? "" : " (not in --paths)");
+        printFactors(m.factors);
+    }
+    std::printf("sum of the merges at this pixel: %.6g %.6g %.6g\n", rec.mergeSum.x, rec.mergeSum.y, rec.mergeSum.z);
+}
+}  // namespace
+
 int inspectCommand(const RenderOptions& o, int px, int py, uint64_t sample, bool json) {
     Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr, !o.noDefaultLight});
-    BidirectionalIntegrator integ(scene, o.settings);
+    SampleReplay replay(scene, o.settings);  // PPM, BPM, VCM: the sample's iteration of light vertices too
     if (px < 0 || py < 0 || px >= scene.camera.width() || py >= scene.camera.height())
         throw std::runtime_error("pixel " + std::to_string(px) + "," + std::to_string(py) + " is outside the " +
                                  std::to_string(scene.camera.width()) + "x" + std::to_string(scene.camera.height()) +
                                  " image");
-    struct Null : ContributionSink {
-        void add(const Contribution&) override {}
-    } sink;
-    BidirectionalIntegrator::Scratch sc;
     PathRecord rec;
-    integ.sample(px, py, sample, sink, sc, &rec);
+    replay.record(px, py, sample, rec);
     if (json) {
         std::cout << pathRecordJson(rec).dump(2) << "\n";
         return 0;
@@ -40,13 +66,10 @@ int inspectCommand(const RenderOptions& o, int px, int py, uint64_t sample, bool
         std::printf("  %-16s %-10s %s w=%.6f f/p=(%.4g %.4g %.4g) -> pixel %d,%d%s\n", techniqueName(t.st).c_str(),
                     t.pathClass.c_str(), t.visible ? "visible " : "occluded", t.weight, t.unweighted.x, t.unweighted.y,
                     t.unweighted.z, t.pixelX, t.pixelY, t.inClass ? "" : " (not in --paths)");
-        std::printf("      f/p =");
-        for (size_t i = 0; i < t.factors.size(); ++i)
-            std::printf("%s %s=(%.4g %.4g %.4g)", i ? " x" : "", t.factors[i].name.c_str(), t.factors[i].value.x,
-                        t.factors[i].value.y, t.factors[i].value.z);
-        std::printf("\n");
+        printFactors(t.factors);
     }
     std::printf("sum at this pixel (t >= 2): %.6g %.6g %.6g\n", rec.pixelSum.x, rec.pixelSum.y, rec.pixelSum.z);
+    printMerges(rec);
     return 0;
 }
 

@@ -131,11 +131,12 @@ json pathRecordJson(const PathRecord& rec) {
                     {"material_name", v.materialName},
                     {"light_name", v.lightName}};
     };
-    auto factors = [](const TechniqueRecord& t) {
+    auto factorList = [](const std::vector<FactorRecord>& list) {
         json out = json::array();
-        for (const FactorRecord& f : t.factors) out.push_back({{"name", f.name}, {"value", vec(f.value)}});
+        for (const FactorRecord& f : list) out.push_back({{"name", f.name}, {"value", vec(f.value)}});
         return out;
     };
+    auto factors = [&](const TechniqueRecord& t) { return factorList(t.factors); };
     json j;
     j["pixel"] = {rec.pixelX, rec.pixelY};
     j["sample"] = rec.sampleIndex;
@@ -170,6 +171,37 @@ json pathRecordJson(const PathRecord& rec) {
         j["techniques"].push_back(tj);
     }
     j["pixel_sum"] = vec(rec.pixelSum);
+    j["merges"] = json::array();
+    for (const MergeRecord& m : rec.merges) {
+        json light = json::array();
+        for (const VertexRecord& v : m.light) light.push_back(vertex(v));
+        j["merges"].push_back({{"s", m.s},
+                               {"t", m.t},
+                               {"k", m.k},
+                               {"eye_vertex", m.eyeVertex},
+                               {"radius", m.radius},
+                               {"light_vertex", m.lightVertex},
+                               {"light_path", m.lightPath},
+                               {"light_pixel", {m.lightPixelX, m.lightPixelY}},
+                               {"position", vec(m.position)},
+                               {"distance", m.distance},
+                               {"kernel", m.kernel},
+                               {"factors", factorList(m.factors)},
+                               {"unweighted", vec(m.unweighted)},
+                               {"weight", m.weight},
+                               {"weight_explicit", m.weightExplicit},
+                               {"weighted", vec(m.weighted)},
+                               {"in_class", m.inClass},
+                               {"path_class", m.pathClass},
+                               {"pdfs", m.pdfs},
+                               {"merge_pdfs", m.mergePdfs},
+                               {"pL", m.pL},
+                               {"pE", m.pE},
+                               {"light_subpath", light},
+                               {"pixel", {m.pixelX, m.pixelY}}});
+    }
+    j["merge_radius"] = rec.mergeRadius;
+    j["merge_sum"] = vec(rec.mergeSum);
     return j;
 }
 

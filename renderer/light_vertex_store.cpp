@@ -3,10 +3,12 @@
 
 namespace pl {
 
-void LightVertexChunk::add(const LightSubpath& sp, bool russianRoulette) {
+void LightVertexChunk::add(const LightSubpath& sp, uint32_t pixel, bool russianRoulette,
+                           const PathClassifier& classifier) {
     StoredLightPath path;
     path.first = uint32_t(vertices.size());
     path.count = uint32_t(sp.y.size());
+    path.pixel = pixel;
     path.pDirect0 = sp.pDirect0;
     path.deltaLight = sp.deltaLight;
     path.directional = sp.directional;
@@ -25,6 +27,7 @@ void LightVertexChunk::add(const LightSubpath& sp, bool russianRoulette) {
         v.depth = uint16_t(i);
         v.delta = y.delta || (y.kind == VertexKind::Surface && !y.bsdf.valid());
         v.infinite = y.infinite;
+        classes.push_back(i == 0 ? VertexClass::L : classifier.surface(y));
     }
     paths.push_back(path);
 }
@@ -62,6 +65,7 @@ LightVertexStore::~LightVertexStore() = default;
 void LightVertexStore::build(const std::vector<LightVertexChunk>& chunks) {
     vertices_.clear();
     paths_.clear();
+    classes_.clear();
     mergeable_.clear();
     for (const LightVertexChunk& c : chunks) {
         const uint32_t vOffset = uint32_t(vertices_.size()), pOffset = uint32_t(paths_.size());
@@ -74,6 +78,7 @@ void LightVertexStore::build(const std::vector<LightVertexChunk>& chunks) {
             if (v.depth >= 1 && !v.delta) mergeable_.push_back(uint32_t(vertices_.size()));
             vertices_.push_back(v);
         }
+        classes_.insert(classes_.end(), c.classes.begin(), c.classes.end());
     }
     tree_.reset();
     if (!mergeable_.empty()) tree_ = std::make_unique<Tree>(*this);
@@ -92,7 +97,7 @@ size_t LightVertexStore::bytes() const {
     // The tree holds one index per point and about two nodes per leaf of 16.
     const size_t tree = tree_ ? mergeable_.size() * sizeof(uint32_t) + mergeable_.size() / 8 * 64 : 0;
     return vertices_.capacity() * sizeof(StoredLightVertex) + paths_.capacity() * sizeof(StoredLightPath) +
-           mergeable_.capacity() * sizeof(uint32_t) + tree;
+           mergeable_.capacity() * sizeof(uint32_t) + classes_.capacity() + tree;
 }
 
 }  // namespace pl

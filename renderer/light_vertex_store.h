@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 #include "light_subpath.h"
+#include "path_class.h"
 #include "vecmath.h"
 
 namespace pl {
@@ -31,16 +32,19 @@ struct StoredLightPath {
     uint32_t count = 0;
     double pDirect0 = 0.0;
     bool deltaLight = false, directional = false;
+    uint32_t pixel = 0;  // the pixel (y * width + x) whose light subpath it is (fits the padding)
 };
 
 // One thread's share of an iteration's subpaths, in order.
 struct LightVertexChunk {
     std::vector<StoredLightVertex> vertices;
     std::vector<StoredLightPath> paths;
-    void add(const LightSubpath& sp, bool russianRoulette);
+    std::vector<VertexClass> classes;  // per vertex: its Heckbert class (path expressions, the inspector)
+    void add(const LightSubpath& sp, uint32_t pixel, bool russianRoulette, const PathClassifier& classifier);
     void clear() {
         vertices.clear();
         paths.clear();
+        classes.clear();
     }
 };
 
@@ -53,6 +57,8 @@ public:
 
     const StoredLightVertex& vertex(uint32_t i) const { return vertices_[i]; }
     const StoredLightPath& path(uint32_t i) const { return paths_[i]; }
+    // The class of vertex i (L for y0); the classes of one subpath are contiguous.
+    const VertexClass* classes(uint32_t i) const { return classes_.data() + i; }
     size_t vertexCount() const { return vertices_.size(); }
     size_t mergeableCount() const { return mergeable_.size(); }
     size_t bytes() const;  // vertices, subpaths and the tree's index
@@ -73,6 +79,7 @@ private:
 
     std::vector<StoredLightVertex> vertices_;
     std::vector<StoredLightPath> paths_;
+    std::vector<VertexClass> classes_;
     std::vector<uint32_t> mergeable_;  // indices into vertices_
     std::unique_ptr<Tree> tree_;
 };

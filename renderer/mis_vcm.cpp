@@ -29,7 +29,7 @@ void ratioParts(const PathDensities& d, int j, double& num, double& den) {
 }  // namespace
 
 bool VcmWeights::merges(const PathDensities& d, int j) const {
-    if (!mergeableVertex(d, j)) return false;
+    if (!mergeableVertex(d, j) || plan_->mergeSlot(d.k()) < 0) return false;  // the mask's merges of length k
     return algorithm_ != Algorithm::PPM || j == firstFromEye(d);
 }
 
@@ -81,7 +81,10 @@ double VcmWeights::weigh(const PathDensities& d, int base, bool merge) const {
 }
 
 double VcmWeights::connection(const PathDensities& d, int s) const {
-    if (algorithm_ != Algorithm::VCM) return s == 0 && !anyMergeable(d) && connects(d, 0) ? 1.0 : 0.0;
+    if (algorithm_ != Algorithm::VCM) {  // s = 0 takes the paths no active merge produces
+        const bool merged = anyMergeable(d) && plan_->mergeSlot(d.k()) >= 0;
+        return s == 0 && !merged && connects(d, 0) ? 1.0 : 0.0;
+    }
     if (!connects(d, s)) return 0.0;
     return weigh(d, s, false);
 }

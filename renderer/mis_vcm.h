@@ -15,6 +15,9 @@
 //         light (s = 0) only for paths no merge can produce (L S* E);
 //   PPM - one merge, at the first non-specular eye vertex (weight 1), and
 //         s = 0 for the paths without one, as BPM.
+// Only the techniques of the plan take part: a connection the mask switched
+// off, or the merges of a length it switched off (TechniqueMask, mN), are
+// left out of every sum (for BPM and PPM, s = 0 then takes those paths).
 #pragma once
 #include "mis.h"
 #include "render_settings.h"

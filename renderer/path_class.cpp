@@ -44,4 +44,20 @@ std::string PathClassifier::letters(const Technique& st, const std::vector<PathV
     return out + "E";
 }
 
+bool PathClassifier::matchesMerge(const PathExpression& e, const VertexClass* prefix, int n,
+                                  const std::vector<PathVertex>& eye, int t) const {
+    int state = e.step(e.start(), VertexClass::L);
+    for (int i = 0; i < n; ++i) state = e.step(state, prefix[i]);
+    for (int j = t - 1; j >= 1; --j) state = e.step(state, surface(eye[size_t(j)]));
+    return e.accepts(e.step(state, VertexClass::E));
+}
+
+std::string PathClassifier::mergeLetters(const VertexClass* prefix, int n, const std::vector<PathVertex>& eye,
+                                         int t) const {
+    std::string out = "L";
+    for (int i = 0; i < n; ++i) out += vertexClassLetter(prefix[i]);
+    for (int j = t - 1; j >= 1; --j) out += vertexClassLetter(surface(eye[size_t(j)]));
+    return out + "E";
+}
+
 }  // namespace pl

@@ -38,6 +38,13 @@ public:
     std::string letters(const Technique& st, const std::vector<PathVertex>& light,
                         const std::vector<PathVertex>& eye) const;
 
+    // A merged path (vertex_merging.h): L, the stored light prefix's classes
+    // y1 .. y_{s-2} (`prefix`, n = s - 2 of them), the merge vertex counted
+    // once as z_{t-1} (the BSDF the merge evaluates), z_{t-2} .. z1, E.
+    bool matchesMerge(const PathExpression& e, const VertexClass* prefix, int n, const std::vector<PathVertex>& eye,
+                      int t) const;
+    std::string mergeLetters(const VertexClass* prefix, int n, const std::vector<PathVertex>& eye, int t) const;
+
 private:
     template <class F>
     void forEachInterior(const Technique& st, const std::vector<PathVertex>& light, const std::vector<PathVertex>& eye,

@@ -1,4 +1,5 @@
 #include "path_recorder.h"
+#include "vertex_merging.h"
 
 namespace pl {
 
@@ -14,6 +15,20 @@ VertexRecord vertexRecord(const PathVertex& v, char side, int index) {
     r.delta = v.delta;
     r.infinite = v.infinite;
     r.kind = v.kind == VertexKind::Light ? "light" : v.kind == VertexKind::Camera ? "camera" : "surface";
+    r.pdfFwd = v.pdfFwd;
+    r.pdfRev = v.pdfRev;
+    r.throughput = v.beta;
+    return r;
+}
+
+VertexRecord vertexRecord(const StoredLightVertex& v, int index) {
+    VertexRecord r;
+    r.name = "y" + std::to_string(index);
+    r.p = v.p;
+    r.n = r.ns = v.n;
+    r.delta = v.delta;
+    r.infinite = v.infinite;
+    r.kind = index == 0 ? "light" : "surface";
     r.pdfFwd = v.pdfFwd;
     r.pdfRev = v.pdfRev;
     r.throughput = v.beta;
@@ -75,6 +90,57 @@ void PathRecorder::technique(const TechniqueSample& c, const Contribution& added
         r.densities = c.densities;
     }
     if (c.st.t >= 2 && c.visible && c.inClass) record_.pixelSum += added.weighted;
+}
+
+// Record-only work (an observer is watching): the stored subpath, the
+// explicit weight and every technique's density of the merged path.
+void PathRecorder::merge(const MergeSample& m, const Contribution& added, const VertexMerging& merging,
+                         const std::vector<PathVertex>& eye) {
+    const LightVertexStore& store = merging.store();
+    const StoredLightVertex& y = store.vertex(m.lightVertex);
+    const StoredLightPath& path = store.path(y.path);
+    const PathDensities& d = *m.densities;
+    MergeRecord& r = record_.merges.emplace_back();
+    r.s = m.s;
+    r.t = m.t;
+    r.k = m.s + m.t - 2;
+    r.eyeVertex = "z" + std::to_string(m.t - 1);
+    r.radius = m.radius;
+    record_.mergeRadius = m.radius;
+    r.lightVertex = m.lightVertex;
+    r.lightPath = y.path;
+    if (scene_) {
+        r.lightPixelX = int(path.pixel % uint32_t(scene_->camera.width()));
+        r.lightPixelY = int(path.pixel / uint32_t(scene_->camera.width()));
+    }
+    r.position = y.p;
+    r.distance = glm::length(y.p - eye[size_t(m.t - 1)].p);
+    r.kernel = m.kernel;
+    const std::string z = r.eyeVertex, yn = "y" + std::to_string(m.s - 1);
+    r.factors = {{"beta(" + z + ")", m.betaZ},
+                 {"fs(" + z + ")", m.fsZ},
+                 {"beta(" + yn + ")", m.betaY},
+                 {"1/(pi r^2 N_L)", Rgb(m.kernel)}};
+    r.unweighted = added.unweighted;
+    r.weight = added.weight;
+    r.weightExplicit = merging.weights().mergeByDefinition(d, m.s - 1);
+    r.weighted = added.weighted;
+    r.inClass = m.inClass;
+    r.pathClass = merging.classifier().mergeLetters(store.classes(path.first + 1), m.s - 2, eye, m.t);
+    r.pdfs = techniqueDensities(d);
+    r.mergePdfs.assign(size_t(r.k) + 1, 0.0);
+    for (int j = 0; j <= r.k; ++j) {
+        bool ok = false;
+        const double l = merging.weights().merges(d, j) ? merging.weights().mergeDensityLog(d, j, ok) : 0.0;
+        if (ok) r.mergePdfs[size_t(j)] = std::exp(l);
+    }
+    r.pL = d.pL;
+    r.pE = d.pE;
+    r.densities = d;
+    for (int i = 0; i < m.s; ++i) r.light.push_back(vertexRecord(store.vertex(path.first + uint32_t(i)), i));
+    r.pixelX = added.x;
+    r.pixelY = added.y;
+    if (m.inClass) record_.mergeSum += added.weighted;
 }
 
 void PathRecorder::subpaths(const std::vector<PathVertex>& light, const std::vector<PathVertex>& eye) {

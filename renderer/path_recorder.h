@@ -2,6 +2,7 @@
 // numbers the estimate used.
 #pragma once
 #include "path_class.h"
+#include "light_vertex_store.h"
 #include "path_record.h"
 #include "sample_observer.h"
 #include "scene.h"
@@ -15,6 +16,8 @@ public:
                  const PathClassifier* classifier = nullptr);
     void technique(const TechniqueSample& sample, const Contribution& added, double weight,
                    double weightExplicit) override;
+    void merge(const MergeSample& m, const Contribution& added, const VertexMerging& merging,
+               const std::vector<PathVertex>& eye) override;
     void subpaths(const std::vector<PathVertex>& light, const std::vector<PathVertex>& eye) override;
 
 private:
@@ -25,6 +28,7 @@ private:
 };
 
 VertexRecord vertexRecord(const PathVertex& v, char side, int index);
+VertexRecord vertexRecord(const StoredLightVertex& v, int index);  // y_index of a stored subpath
 // "beta(y1)", "fs(z2)", "G(y1,z2)", "Le", ... for technique st.
 std::string factorName(FactorKind kind, const Technique& st);
 

@@ -14,6 +14,7 @@ TechniqueMask TechniqueMask::all(int maxLength) {
     TechniqueMask m;
     m.maxLength_ = maxLength;
     m.bits_.assign(size_t(maxLength + 2) * (maxLength + 2), 1);
+    m.mergeBits_.assign(size_t(maxLength) + 1, 1);
     return m;
 }
 
@@ -27,25 +28,83 @@ void TechniqueMask::set(int s, int t, bool on) {
     if (s >= 0 && t >= 0 && s <= maxLength_ + 1 && t <= maxLength_ + 1) bits_[index(s, t)] = on;
 }
 
+bool TechniqueMask::mergeEnabled(int k) const {
+    if (mergeBits_.empty()) return true;
+    return k >= 2 && k <= maxLength_ && mergeBits_[size_t(k)] != 0;
+}
+
+void TechniqueMask::setMerge(int k, bool on) {
+    if (k >= 2 && k <= maxLength_) mergeBits_[size_t(k)] = on;
+}
+
 bool TechniqueMask::isAll() const {
-    for (int k = 1; k <= maxLength_; ++k)
+    for (int k = 1; k <= maxLength_; ++k) {
         for (int s = 0; s <= k + 1; ++s)
             if (!enabled(s, k + 1 - s)) return false;
+        if (k >= 2 && !mergeEnabled(k)) return false;
+    }
     return true;
+}
+
+void TechniqueMask::setAll(bool on) {
+    std::fill(bits_.begin(), bits_.end(), on);
+    std::fill(mergeBits_.begin(), mergeBits_.end(), on);
+}
+
+namespace {
+int parseNumber(const std::string& text, size_t& pos) {
+    size_t start = pos;
+    while (pos < text.size() && std::isdigit(static_cast<unsigned char>(text[pos]))) ++pos;
+    if (pos == start) throw std::invalid_argument("bad technique '" + text + "': expected a number");
+    if (pos - start > 6) throw std::invalid_argument("bad technique '" + text + "': number too large");
+    return std::stoi(text.substr(start, pos - start));
+}
+}  // namespace
+
+// One item of the list (without its '-'): all, none, m, merge, mN, or any of sN tN kN.
+void TechniqueMask::applyItem(const std::string& item, const std::string& body, bool on) {
+    const int K = maxLength_;
+    if (body == "all") return setAll(on);
+    if (body == "none") return setAll(false);
+    if (body == "m" || body == "merge") {
+        for (int k = 2; k <= K; ++k) setMerge(k, on);
+        return;
+    }
+    if (body[0] == 'm') {
+        size_t pos = 1;
+        const int k = parseNumber(body, pos);
+        if (pos != body.size() || k < 2 || k > K)
+            throw std::invalid_argument("bad technique '" + item + "': merges have lengths m2 .. m" +
+                                        std::to_string(K) + " (K = " + std::to_string(K) + ")");
+        return setMerge(k, on);
+    }
+    int s = -1, t = -1, k = -1;
+    size_t pos = 0;
+    while (pos < body.size()) {
+        char c = body[pos++];
+        if (c == 's')
+            s = parseNumber(body, pos);
+        else if (c == 't')
+            t = parseNumber(body, pos);
+        else if (c == 'k')
+            k = parseNumber(body, pos);
+        else
+            throw std::invalid_argument("bad technique '" + item + "': use all, none, sN, tN, kN, sNtM, mN or m");
+    }
+    for (int kk = 1; kk <= K; ++kk)
+        for (int ss2 = 0; ss2 <= kk + 1; ++ss2) {
+            int tt = kk + 1 - ss2;
+            if ((s < 0 || s == ss2) && (t < 0 || t == tt) && (k < 0 || k == kk)) set(ss2, tt, on);
+        }
+    if (k >= 0 && s < 0 && t < 0) setMerge(k, on);  // kN: every technique of length N, its merges too
 }
 
 TechniqueMask TechniqueMask::parse(const std::string& list, int maxLength) {
     TechniqueMask m = all(maxLength);
-    std::fill(m.bits_.begin(), m.bits_.end(), 0);
+    m.setAll(false);
     std::stringstream ss(list);
     std::string item;
     bool any = false;
-    auto number = [&](const std::string& text, size_t& pos) {
-        size_t start = pos;
-        while (pos < text.size() && std::isdigit(static_cast<unsigned char>(text[pos]))) ++pos;
-        if (pos == start) throw std::invalid_argument("bad technique '" + text + "': expected a number");
-        return std::stoi(text.substr(start, pos - start));
-    };
     while (std::getline(ss, item, ',')) {
         item.erase(0, item.find_first_not_of(" \t"));
         item.erase(item.find_last_not_of(" \t") + 1);
@@ -56,35 +115,10 @@ TechniqueMask TechniqueMask::parse(const std::string& list, int maxLength) {
             on = false;
             body = body.substr(1);
         }
-        if (!any && on == false) std::fill(m.bits_.begin(), m.bits_.end(), 1);  // "-s0" alone means all but s0
+        if (body.empty()) throw std::invalid_argument("bad technique '" + item + "': nothing after '-'");
+        if (!any && on == false) m.setAll(true);  // "-s0" alone means all but s0
         any = true;
-        int s = -1, t = -1, k = -1;
-        if (body == "all") {
-            for (int kk = 1; kk <= maxLength; ++kk)
-                for (int ss2 = 0; ss2 <= kk + 1; ++ss2) m.set(ss2, kk + 1 - ss2, on);
-            continue;
-        }
-        if (body == "none") {
-            std::fill(m.bits_.begin(), m.bits_.end(), 0);
-            continue;
-        }
-        size_t pos = 0;
-        while (pos < body.size()) {
-            char c = body[pos++];
-            if (c == 's')
-                s = number(body, pos);
-            else if (c == 't')
-                t = number(body, pos);
-            else if (c == 'k')
-                k = number(body, pos);
-            else
-                throw std::invalid_argument("bad technique '" + item + "': use all, none, sN, tN, kN or sNtM");
-        }
-        for (int kk = 1; kk <= maxLength; ++kk)
-            for (int ss2 = 0; ss2 <= kk + 1; ++ss2) {
-                int tt = kk + 1 - ss2;
-                if ((s < 0 || s == ss2) && (t < 0 || t == tt) && (k < 0 || k == kk)) m.set(ss2, tt, on);
-            }
+        m.applyItem(item, body, on);
     }
     if (!any) throw std::invalid_argument("empty technique list");
     return m;
@@ -133,6 +167,8 @@ TechniquePlan::TechniquePlan(const Scene& scene, int maxLength, const TechniqueM
         }
     // Longest subpaths any active technique needs. Next-event estimation (s = 1,
     // t >= 2) samples its own light vertex: path tracing traces no light subpath.
+    mergeMask_.assign(size_t(maxLength) + 1, 0);
+    for (int k = 2; k <= maxLength; ++k) mergeMask_[size_t(k)] = mask.mergeEnabled(k);
     for (TechniqueInfo& info : infos_) {
         active_.push_back(info.possible && info.enabled);
         slots_.push_back(active_.back() ? slotCount() : -1);
@@ -149,6 +185,7 @@ void TechniquePlan::addMergeCells() {
     mergeSlots_.assign(size_t(maxLength_) + 1, -1);
     if (!hasDiffuse_) return;  // merging needs a non-specular vertex
     for (int k = 2; k <= maxLength_; ++k) {
+        if (!mergeEnabled(k)) continue;
         mergeSlots_[size_t(k)] = slotCount();
         slotTechniques_.push_back(Technique::mergeCell(k));
     }

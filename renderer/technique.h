@@ -21,7 +21,10 @@ std::string techniqueName(const Technique& st);  // "k2 (s=1,t=2)", "k3 (merge)"
 
 // Which techniques the user switched on. Syntax of parse(): comma separated
 // items, each optionally prefixed by '-' (remove): all, none, sN, tN, kN,
-// sNtM (e.g. "all,-s0t3" or "s0,s1" for path tracing's techniques).
+// sNtM, and for vertex merging mN (the merges of length N, 2 <= N <= K) and
+// m or merge (every merge); kN takes the merges of length N along (e.g.
+// "all,-s0t3", "s0,s1" for path tracing's techniques, "all,-m" for VCM
+// without its merges). The merge items only matter to PPM, BPM and VCM.
 class TechniqueMask {
 public:
     TechniqueMask() = default;
@@ -30,13 +33,22 @@ public:
     static TechniqueMask parse(const std::string& list, int maxLength);
     bool enabled(int s, int t) const;
     void set(int s, int t, bool on);
+    // The merges of length k (a merging cell, Technique::mergeCell(k)).
+    bool mergeEnabled(int k) const;
+    void setMerge(int k, bool on);
+    // Either kind: st.merge ? mergeEnabled(st.k()) : enabled(st.s, st.t).
+    bool enabled(const Technique& st) const { return st.merge ? mergeEnabled(st.k()) : enabled(st.s, st.t); }
+    void set(const Technique& st, bool on) { st.merge ? setMerge(st.k(), on) : set(st.s, st.t, on); }
     bool isAll() const;
     int maxLength() const { return maxLength_; }
 
 private:
     int index(int s, int t) const { return s * (maxLength_ + 2) + t; }
+    void setAll(bool on);
+    void applyItem(const std::string& item, const std::string& body, bool on);
     int maxLength_ = 0;
     std::vector<unsigned char> bits_;
+    std::vector<unsigned char> mergeBits_;  // per k = 0..K (k >= 2 used)
 };
 
 // Techniques a scene makes possible, and why the others are left out
@@ -78,7 +90,10 @@ public:
     // Vertex merging: one more slot per length k = 2 .. K for its merges,
     // after the (s,t) slots. A merge covers every path with a non-specular
     // interior vertex.
+    // A length the mask switched off gets no slot (mergeEnabled says why).
     void addMergeCells();
+    bool mergePossible() const { return hasDiffuse_; }
+    bool mergeEnabled(int k) const { return k >= 0 && k < int(mergeMask_.size()) && mergeMask_[size_t(k)]; }
     int mergeSlot(int k) const { return k >= 2 && k < int(mergeSlots_.size()) ? mergeSlots_[size_t(k)] : -1; }
     bool hasMergeCells() const { return !mergeSlots_.empty(); }
     // The slot of a technique or a merging cell, -1 when it has none.
@@ -101,7 +116,8 @@ private:
     std::vector<unsigned char> active_;  // per index: possible and enabled (compact, for the render loop)
     std::vector<int> slots_;             // per index: technique buffer slot, -1 when none
     std::vector<Technique> slotTechniques_;
-    std::vector<int> mergeSlots_;  // per k, -1 when none
+    std::vector<int> mergeSlots_;           // per k, -1 when none
+    std::vector<unsigned char> mergeMask_;  // per k: the mask's merge bit
 };
 
 }  // namespace pl

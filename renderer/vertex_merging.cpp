@@ -25,7 +25,10 @@ VertexMerging::VertexMerging(const Scene& scene, const RenderSettings& settings,
       // Merges need s <= K light vertices (t >= 2 eye vertices, k = s + t - 2 <= K).
       tracer_(scene, settings, settings.maxLength, lightPaths),
       weights_(MisConfig{settings.heuristic}, settings.algorithm, plan),
-      schedule_(mergeRadius(settings, scene.bounds())) {}
+      schedule_(mergeRadius(settings, scene.bounds())),
+      classifier_(scene.materials) {
+    if (!settings.paths.empty()) filter_ = PathExpression::parse(settings.paths);
+}
 
 uint64_t VertexMerging::prepare(uint64_t sampleIndex, tbb::task_arena& arena) {
     const int w = scene_.camera.width(), h = scene_.camera.height();
@@ -41,7 +44,7 @@ uint64_t VertexMerging::prepare(uint64_t sampleIndex, tbb::task_arena& arena) {
             for (int y = tile * kRowsPerTile; y < std::min(h, (tile + 1) * kRowsPerTile); ++y)
                 for (int x = 0; x < w; ++x) {
                     rays.local() += tracer_.trace(uint64_t(y) * w + x, sampleIndex, sp);
-                    if (!sp.y.empty()) chunk.add(sp, settings_.russianRoulette);
+                    if (!sp.y.empty()) chunk.add(sp, uint32_t(y) * w + x, settings_.russianRoulette, classifier_);
                 }
         });
     });
@@ -54,7 +57,8 @@ uint64_t VertexMerging::prepare(uint64_t sampleIndex, tbb::task_arena& arena) {
     return traced;
 }
 
-void VertexMerging::merge(int px, int py, const std::vector<PathVertex>& eye, ContributionSink& sink) const {
+void VertexMerging::merge(int px, int py, const std::vector<PathVertex>& eye, ContributionSink& sink,
+                          SampleObserver* observer) const {
     const int nE = int(eye.size()), K = settings_.maxLength;
     std::vector<uint32_t> found;
     PathDensities d;
@@ -62,20 +66,21 @@ void VertexMerging::merge(int px, int py, const std::vector<PathVertex>& eye, Co
         const PathVertex& z = eye[size_t(t - 1)];
         if (z.kind != VertexKind::Surface || z.delta || !z.bsdf.valid()) continue;
         store_.query(z.p, float(radius_), found);
-        mergeAt(px, py, eye, t, found, d, sink);
+        mergeAt(px, py, eye, t, found, d, sink, observer);
         if (settings_.algorithm == Algorithm::PPM) break;  // PPM merges once, at the first non-specular vertex
     }
 }
 
 // Every light vertex y found near z = z_{t-1}: f/p = beta(z) fs(z) beta(y) / (pi r^2 N_L), its weight, the film.
 void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, int t,
-                            const std::vector<uint32_t>& found, PathDensities& d, ContributionSink& sink) const {
+                            const std::vector<uint32_t>& found, PathDensities& d, ContributionSink& sink,
+                            SampleObserver* observer) const {
     const PathVertex& z = eye[size_t(t - 1)];
     const float norm = float(1.0 / weights_.eta());
     for (uint32_t i : found) {
         const StoredLightVertex& y = store_.vertex(i);
         const int s = y.depth + 1, k = s + t - 2;
-        if (k > settings_.maxLength) continue;
+        if (k > settings_.maxLength || plan_.mergeSlot(k) < 0) continue;  // beyond K, or switched off by the mask
         const BsdfEval ez = z.bsdf.evaluate(y.wi);
         if (isBlack(ez.f)) continue;
         Contribution c;
@@ -86,11 +91,21 @@ void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, 
         c.y = py;
         c.unweighted = z.beta * ez.f * y.beta * norm;
         if (isBlack(c.unweighted)) continue;
+        const bool matches = !filter_ || inClass(i, eye, t);
+        if (!matches && !observer) continue;
         fillMergeDensities(d, i, eye, t, ez);
         c.weight = float(weights_.merge(d, s - 1));
         c.weighted = c.unweighted * c.weight;
-        sink.add(c);
+        if (observer) observer->merge({s, t, i, radius_, norm, z.beta, ez.f, y.beta, &d, matches}, c, *this, eye);
+        if (matches) sink.add(c);
     }
+}
+
+// The merged path y0 .. y_{s-2} z_{t-1} .. z0 against the path expression.
+bool VertexMerging::inClass(uint32_t lightVertex, const std::vector<PathVertex>& eye, int t) const {
+    const StoredLightVertex& y = store_.vertex(lightVertex);
+    const uint32_t first = store_.path(y.path).first;
+    return classifier_.matchesMerge(*filter_, store_.classes(first + 1), int(y.depth) - 1, eye, t);
 }
 
 void VertexMerging::fillMergeDensities(PathDensities& d, uint32_t lightVertex, const std::vector<PathVertex>& eye,

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <stdexcept>
 #include <tbb/parallel_for.h>
+#include "renderer/sample_replay.h"
 
 namespace pl {
 
@@ -212,12 +213,8 @@ bool RenderSession::inspect(int x, int y, uint64_t sample, PathRecord& record) c
         settings = pendingSettings_;
     }
     if (!scene || x < 0 || y < 0 || x >= scene->camera.width() || y >= scene->camera.height()) return false;
-    BidirectionalIntegrator integrator(*scene, settings);
-    struct Discard : ContributionSink {
-        void add(const Contribution&) override {}
-    } sink;
-    BidirectionalIntegrator::Scratch scratch;
-    integrator.sample(x, y, sample, sink, scratch, &record);
+    SampleReplay replay(*scene, settings);  // PPM, BPM, VCM: the sample's iteration of light vertices too
+    replay.record(x, y, sample, record);
     return true;
 }
 

@@ -100,8 +100,12 @@ GridHit gridHit(const GridLayout& l, glm::vec2 p) {
     }
     for (int s = 0; s <= l.maxLength + 1; ++s)
         if (l.columnHeader(s).contains(p.x, p.y)) return {GridHit::Column, s, -1, -1};
-    for (int k = 2; l.mergeColumn && k <= l.maxLength; ++k)
-        if (l.cell(k, l.mergeIndex()).contains(p.x, p.y)) return {GridHit::Cell, -1, k + 2, k, true};
+    for (int k = 2; l.mergeColumn && k <= l.maxLength; ++k) {
+        if (!l.cell(k, l.mergeIndex()).contains(p.x, p.y)) continue;
+        Rect cb = l.checkbox(k, l.mergeIndex());
+        Rect grow{cb.x0 - 3, cb.y0 - 3, cb.x1 + 3, cb.y1 + 3};
+        return {grow.contains(p.x, p.y) ? GridHit::Checkbox : GridHit::Cell, -1, k + 2, k, true};
+    }
     return h;
 }
 
@@ -123,9 +127,9 @@ int possibleOn(const TechniqueMask& mask, const TechniquePlan& plan, const std::
     int on = 0;
     *possible = 0;
     for (const Technique& t : list)
-        if (plan.info(t.s, t.t).possible) {
+        if (t.merge ? plan.mergePossible() : plan.info(t.s, t.t).possible) {
             ++*possible;
-            on += mask.enabled(t.s, t.t) ? 1 : 0;
+            on += mask.enabled(t) ? 1 : 0;
         }
     return on;
 }
@@ -135,7 +139,7 @@ TechniqueMask headerToggle(const TechniqueMask& mask, const TechniquePlan& plan,
     int possible = 0;
     const bool anyOn = possibleOn(mask, plan, list, &possible) > 0;
     TechniqueMask out = mask;
-    for (const Technique& t : list) out.set(t.s, t.t, !anyOn);
+    for (const Technique& t : list) out.set(t, !anyOn);
     return out;
 }
 
@@ -166,13 +170,26 @@ void TechniqueGrid::drawMergeColumn(Canvas& c, const GridLayout& l, const Techni
         Rect cell = l.cell(k, l.mergeIndex()), thumb = l.thumbnail(k, l.mergeIndex());
         c.rect(cell, Colour(0.14f, 0.14f, 0.15f, 1.f));
         auto it = textures_.find({m.s, m.t});
-        if (plan.mergeSlot(k) < 0)
+        if (!plan.mergePossible()) {
             c.rect(thumb, kImpossibleCell);
-        else if (it != textures_.end())
+        } else if (!plan.mergeEnabled(k)) {
+            c.rect(thumb, kDisabledCell);
+            c.text(thumb.x0 + (thumb.width() - Canvas::textWidth("off", ts)) * 0.5f,
+                   thumb.y0 + (thumb.height() - Canvas::textHeight(ts)) * 0.5f, "off", ts,
+                   Colour(0.55f, 0.55f, 0.58f, 1.f));
+        } else if (it != textures_.end()) {
             c.image(it->second->id(), thumb);
-        else
+        } else {
             c.rect(thumb, Colour(0.f, 0.f, 0.f, 1.f));
+        }
         c.text(cell.x0 + 3.f * u, thumb.y1 + 2.f * u, "merge", ts, kText);
+        if (plan.mergePossible()) {  // the on/off box, as an (s,t) cell's (TechniqueMask mN)
+            Rect cb = l.checkbox(k, l.mergeIndex());
+            c.rect(cb, Colour(0.05f, 0.05f, 0.05f, 1.f));
+            c.rectOutline(cb, 1.5f, kText);
+            if (plan.mergeEnabled(k))
+                c.rect({cb.x0 + 4 * u, cb.y0 + 4 * u, cb.x1 - 4 * u, cb.y1 - 4 * u}, Colour(0.35f, 0.85f, 0.4f, 1.f));
+        }
         if (highlight && *highlight == m) c.rectOutline(cell, 3.f, Colour(1.f, 0.9f, 0.2f, 1.f));
     }
 }
