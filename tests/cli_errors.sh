@@ -20,6 +20,11 @@ expect 2 "algo" -- render --algo foo
 expect 2 "mis" -- render --mis nope
 expect 2 "size" -- render --size 12by3
 expect 2 "technique" -- render --techniques s0x --scene furnace
+# Merge masks: lengths 2 .. K, a number after m.
+expect 2 "bad technique 'm0': merges have lengths m2 .. m5" -- render --algo vcm --max-length 5 --techniques all,m0 --scene furnace --spp 1
+expect 2 "bad technique 'm99': merges have lengths" -- render --algo vcm --techniques m99 --scene furnace --spp 1
+expect 2 "bad technique 'mx': expected a number" -- render --algo vcm --techniques mx --scene furnace --spp 1
+expect 2 "bad technique '-m1'" -- inspect --algo vcm --techniques=-m1 --scene furnace --pixel 1,1
 expect 2 "spp" -- render --spp -3
 expect 2 "cannot write" -- render --scene furnace --spp 1 --out /nonexistent-dir/x.exr
 expect 2 "unknown image format" -- render --scene furnace --spp 1 --out "$tmp/x.bmp"

@@ -18,6 +18,7 @@
 #include <tinyexr.h>
 #include <nlohmann/json.hpp>
 #include "io/image_file.h"
+#include "renderer/sample_replay.h"
 #include "scenes_test_support.h"
 
 using namespace pl;
@@ -393,6 +394,43 @@ TEST_F(CliEndToEnd, InspectJsonIsThePathRecord) {
     for (const TechniqueRecord& t : rec.techniques)
         if (t.st.t >= 2) sum += t.weighted;
     EXPECT_NEAR(sum.x, rec.pixelSum.x, 1e-5 * (1 + std::abs(sum.x)));
+}
+
+// Under VCM, inspect replays the sample's iteration of light vertices: its
+// text lists every merge, its JSON is the replayed record's merges.
+TEST_F(CliEndToEnd, InspectListsTheMergesOfAVcmSample) {
+    const std::string args =
+        "inspect --scene cornell-smallvcm-diffuse --size 32x24 --algo vcm --max-length 5 "
+        "--radius 0.1 --pixel 16,12 --sample 0";
+    CliRun text = cli(args);
+    EXPECT_NE(text.out.find("merges (radius r = 0.1):"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("k2 merge y1~z1 (s=2,t=2) LDE"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("x 1/(pi r^2 N_L)="), std::string::npos);
+    EXPECT_NE(text.out.find("sum of the merges at this pixel:"), std::string::npos);
+    const json j = json::parse(cli(args + " --json").out);
+    const Scene sc = scenes::loadScene("cornell-smallvcm-diffuse", 32, 24);
+    RenderSettings st;
+    st.algorithm = Algorithm::VCM;
+    st.maxLength = 5;
+    st.mergeRadius = 0.1;
+    SampleReplay replay(sc, st, 1);
+    PathRecord rec;
+    replay.record(16, 12, 0, rec);
+    ASSERT_GT(rec.merges.size(), 1u);
+    ASSERT_EQ(j["merges"].size(), rec.merges.size());
+    for (size_t i = 0; i < rec.merges.size(); ++i) {
+        const MergeRecord& m = rec.merges[i];
+        const json& mj = j["merges"][i];
+        EXPECT_EQ(mj["s"], m.s);
+        EXPECT_EQ(mj["t"], m.t);
+        EXPECT_EQ(mj["weight"].get<double>(), m.weight);
+        EXPECT_EQ(mj["weight_explicit"].get<double>(), m.weightExplicit);
+        EXPECT_EQ(mj["weighted"], json::array({m.weighted.x, m.weighted.y, m.weighted.z}));
+        EXPECT_EQ(mj["path_class"], m.pathClass);
+        EXPECT_EQ(mj["light_subpath"].size(), size_t(m.s));
+        EXPECT_EQ(mj["factors"].size(), 4u);
+    }
+    EXPECT_EQ(j["merge_sum"], json::array({rec.mergeSum.x, rec.mergeSum.y, rec.mergeSum.z}));
 }
 
 // ---- scenes ----
