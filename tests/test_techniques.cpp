@@ -62,6 +62,39 @@ TEST(TechniqueMask, Parse) {
     EXPECT_THROW(TechniqueMask::parse("", 3), std::invalid_argument);
 }
 
+// Merge items: mN (length N), m / merge (every length); kN takes its merges
+// along, sN / tN / sNtM do not; all and none cover both kinds.
+TEST(TechniqueMask, MergeItems) {
+    TechniqueMask m = TechniqueMask::parse("all,-m3", 4);
+    EXPECT_TRUE(m.mergeEnabled(2));
+    EXPECT_FALSE(m.mergeEnabled(3));
+    EXPECT_TRUE(m.mergeEnabled(4));
+    EXPECT_TRUE(m.enabled(1, 3));
+    EXPECT_FALSE(m.isAll());
+    m = TechniqueMask::parse("-m", 4);
+    for (int k = 2; k <= 4; ++k) EXPECT_FALSE(m.mergeEnabled(k));
+    EXPECT_TRUE(m.enabled(2, 2));
+    m = TechniqueMask::parse("merge", 4);
+    for (int k = 2; k <= 4; ++k) EXPECT_TRUE(m.mergeEnabled(k));
+    EXPECT_FALSE(m.enabled(1, 2));
+    m = TechniqueMask::parse("s0,s1", 4);  // path tracing's techniques: no merges
+    EXPECT_FALSE(m.mergeEnabled(2));
+    m = TechniqueMask::parse("-k3", 4);
+    EXPECT_FALSE(m.mergeEnabled(3));
+    EXPECT_TRUE(m.mergeEnabled(2));
+    m = TechniqueMask::parse("all,-s2", 4);
+    EXPECT_TRUE(m.mergeEnabled(2));
+    m = TechniqueMask::parse("none,m2", 4);
+    EXPECT_TRUE(m.mergeEnabled(2));
+    EXPECT_FALSE(m.mergeEnabled(3));
+    EXPECT_FALSE(m.enabled(0, 2));
+    EXPECT_TRUE(m.enabled(Technique::mergeCell(2)));
+    m.set(Technique::mergeCell(3), true);
+    EXPECT_TRUE(m.mergeEnabled(3));
+    for (const char* bad : {"m0", "m1", "m5", "m99", "mx", "m2x", "-", "s99999999999"})
+        EXPECT_THROW(TechniqueMask::parse(bad, 4), std::invalid_argument) << bad;
+}
+
 TEST(TechniquePlan, AlgorithmsAndReasons) {
     Scene sc = pointLightMirrorScene();
     RenderSettings st;
