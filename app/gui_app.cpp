@@ -527,7 +527,7 @@ namespace {
 // The inspector panel: the 3D view with the path on the left, the steps on the right, the tables below.
 struct InspectorLayout {
     static constexpr int kViewWidth = 900, kViewHeight = 640, kScale = 2;
-    viz::TextTable vertices, techniques;
+    viz::TextTable vertices, techniques, merges;
     float lineHeight = 0, top = 0;  // top: where the tables start
     int width = 0, height = 0;
 };
@@ -549,17 +549,21 @@ InspectorLayout inspectorLayout(const PathRecord* record, const std::vector<viz:
     if (record) {
         l.vertices = viz::vertexTable(*record);
         l.techniques = viz::techniqueTable(*record);
+        l.merges = viz::mergeTable(*record);
     }
     l.lineHeight = viz::Canvas::textHeight(scale) + 3.f * scale;
     float stepsW = 0;
     for (auto& s : steps) stepsW = std::max(stepsW, viz::Canvas::textWidth("> 00 " + s.title, scale));
-    l.width = int(std::max({float(InspectorLayout::kViewWidth) + 20.f + stepsW + 20.f,
-                            tableWidth(l.vertices, scale) + 20.f, tableWidth(l.techniques, scale) + 20.f, 1200.f}));
+    l.width =
+        int(std::max({float(InspectorLayout::kViewWidth) + 20.f + stepsW + 20.f, tableWidth(l.vertices, scale) + 20.f,
+                      tableWidth(l.techniques, scale) + 20.f, tableWidth(l.merges, scale) + 20.f, 1200.f}));
     const float stepsH = 40.f + l.lineHeight * float(steps.size() + 3);
     l.top = std::max(float(InspectorLayout::kViewHeight), stepsH) + 10.f;
     l.height = int(l.top + 3 * l.lineHeight +
                    l.lineHeight * float(l.vertices.rows.size() + l.techniques.rows.size() + 2) + 16.f);
     if (record) l.height += int(l.lineHeight * float(record->techniques.size() + 2));
+    if (record && !record->merges.empty())  // title, table with header, title, densities
+        l.height += int(l.lineHeight * float(2 * record->merges.size() + 5));
     return l;
 }
 
@@ -606,6 +610,21 @@ void drawInspectorTables(viz::Canvas& c, const InspectorLayout& l, const PathRec
     for (const TechniqueRecord& t : record.techniques) {
         c.text(10.f, y, "(" + std::to_string(t.st.s) + "," + std::to_string(t.st.t) + ")  " + viz::densityList(t),
                scale, text);
+        y += lineH;
+    }
+    if (record.merges.empty()) return;
+    char title[160];
+    std::snprintf(title, sizeof title, "merges at the eye vertices (r = %.5g), sum w f/p = (%.5g %.5g %.5g)",
+                  record.mergeRadius, record.mergeSum.x, record.mergeSum.y, record.mergeSum.z);
+    y += lineH * 0.5f;
+    c.text(10.f, y, title, scale, text);
+    y += lineH;
+    y += viz::drawTable(c, 10.f, y, l.merges, scale) + lineH * 0.5f;
+    c.text(10.f, y, "merged paths' densities (connections p_j, merges p_merge(j))", scale, text);
+    y += lineH;
+    for (const MergeRecord& m : record.merges) {
+        c.text(10.f, y, "y" + std::to_string(m.s - 1) + "~" + m.eyeVertex + "  " + viz::mergeDensityList(m), scale,
+               text);
         y += lineH;
     }
 }

@@ -99,6 +99,7 @@ private:
     void sceneControls();
     void renderControls();
     bool renderMergeControls(RenderSettings& s);
+    void mergeTable();
     void mergeCellHover(const TechniquePlan& plan, int k, bool checkbox);
     void runControls();
     void displayControls();

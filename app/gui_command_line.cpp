@@ -19,6 +19,9 @@ GuiState guiStateFromCommandLine(const CLI::App& command, const RenderOptions& o
     if (given("--rr")) st.settings.russianRoulette = true;
     if (given("--explicit-mis")) st.settings.explicitMis = true;
     if (given("--sampler")) st.settings.sampler = o.settings.sampler;
+    if (given("--radius")) st.settings.mergeRadius = o.settings.mergeRadius;
+    if (given("--alpha")) st.settings.mergeAlpha = o.settings.mergeAlpha;
+    if (given("--paths")) st.settings.paths = o.settings.paths;
     if (given("--size")) {
         st.width = o.width;
         st.height = o.height;

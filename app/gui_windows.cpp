@@ -761,6 +761,11 @@ void GuiApp::inspectorWindow() {
     ImGui::TextUnformatted("techniques (hover (s,t) for the competing densities)");
     inspectorTable("techniques", viz::techniqueTable(*record_), true, rv);
     ImGui::Text("pixel sum (t >= 2): (%.5g %.5g %.5g)", record_->pixelSum.x, record_->pixelSum.y, record_->pixelSum.z);
+    if (!record_->merges.empty()) {  // PPM, BPM, VCM: every merge at every eye vertex
+        ImGui::Text("merges (r = %.5g; hover a merge for its densities)", record_->mergeRadius);
+        mergeTable();
+        ImGui::Text("merge sum: (%.5g %.5g %.5g)", record_->mergeSum.x, record_->mergeSum.y, record_->mergeSum.z);
+    }
     ImGui::End();
 }
 
@@ -852,6 +857,28 @@ void GuiApp::inspectorTable(const char* id, const viz::TextTable& t, bool techni
             }
             if (!techniques && (c == 4 || c == 5) && ImGui::IsItemHovered())
                 ImGui::SetTooltip("%s", viz::densityMeasures(*record_, r).c_str());
+        }
+    }
+    ImGui::EndTable();
+}
+
+// The merges of the inspected sample; hovering a row shows the merged path's densities.
+void GuiApp::mergeTable() {
+    const viz::TextTable t = viz::mergeTable(*record_);
+    ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit |
+                            ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY;
+    float height = std::min(ImGui::GetTextLineHeightWithSpacing() * float(t.rows.size() + 2), 260.f);
+    if (!ImGui::BeginTable("merges", int(t.header.size()), flags, ImVec2(0, height))) return;
+    ImGui::TableSetupScrollFreeze(1, 1);
+    for (auto& h : t.header) ImGui::TableSetupColumn(h.c_str());
+    ImGui::TableHeadersRow();
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        ImGui::TableNextRow();
+        for (size_t c = 0; c < t.rows[r].size(); ++c) {
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(t.rows[r][c].c_str());
+            if (c == 0 && ImGui::IsItemHovered())
+                ImGui::SetTooltip("%s", viz::mergeDensityList(record_->merges[r]).c_str());
         }
     }
     ImGui::EndTable();

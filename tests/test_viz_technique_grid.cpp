@@ -258,3 +258,31 @@ TEST(TechniqueGrid, HeaderToggleSwitchesOffWhenAnyIsOn) {
     for (const Technique& t : row2) EXPECT_TRUE(on.enabled(t.s, t.t)) << t.s << "," << t.t;
     EXPECT_NE(headerToggleText(off, plan, row2).find("0 of"), std::string::npos);
 }
+
+// A merging cell's box: a hit on it is a Checkbox of the merge, and a row
+// header with its merging cell switches the merges of that length too (mN).
+TEST(TechniqueGrid, MergeCellHasAnOnOffBox) {
+    const Scene scene = scenes::loadScene("cornell-smallvcm-diffuse", 8, 8);
+    const int K = 3;
+    GridLayout l = gridLayout(K, 20, 16, false, 2, true);
+    Rect b = l.checkbox(3, l.mergeIndex()), c = l.cell(3, l.mergeIndex());
+    GridHit box = gridHit(l, {(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2});
+    EXPECT_EQ(box.kind, GridHit::Checkbox);
+    EXPECT_TRUE(box.merge);
+    EXPECT_EQ(box.k, 3);
+    EXPECT_EQ(gridHit(l, {c.x0 + 3, c.y0 + 3}).kind, GridHit::Cell);
+    TechniqueMask mask = TechniqueMask::parse("all,-m3", K);
+    TechniquePlan plan(scene, K, mask);
+    plan.addMergeCells();
+    EXPECT_FALSE(plan.mergeEnabled(3));
+    EXPECT_EQ(plan.mergeSlot(3), -1);
+    EXPECT_GE(plan.mergeSlot(2), 0);
+    const std::vector<Technique> row3{{0, 4}, {1, 3}, {2, 2}, {3, 1}, {4, 0}, Technique::mergeCell(3)};
+    TechniqueMask off = headerToggle(mask, plan, row3);
+    EXPECT_FALSE(off.mergeEnabled(3));
+    EXPECT_FALSE(off.enabled(1, 3));
+    TechniqueMask on = headerToggle(off, plan, row3);
+    EXPECT_TRUE(on.mergeEnabled(3));
+    EXPECT_TRUE(on.enabled(1, 3));
+    EXPECT_TRUE(on.mergeEnabled(2));
+}

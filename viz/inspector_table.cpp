@@ -52,9 +52,11 @@ std::string densityMeasures(const PathRecord& rec, size_t row) {
            measure("pdfRev", v.pdfRev, i + 1 < path.size() ? &path[i + 1] : nullptr);
 }
 
-std::string factorList(const TechniqueRecord& t) {
+std::string factorList(const TechniqueRecord& t) { return factorList(t.factors); }
+
+std::string factorList(const std::vector<FactorRecord>& factors) {
     std::string out;
-    for (const FactorRecord& f : t.factors) {
+    for (const FactorRecord& f : factors) {
         if (!out.empty()) out += " x ";
         const bool grey = f.value.x == f.value.y && f.value.y == f.value.z;
         out += f.name + "=" + (grey ? formatNumber(f.value.x) : formatRgb(f.value));
@@ -74,6 +76,32 @@ TextTable techniqueTable(const PathRecord& rec) {
                           std::to_string(r.pixelX) + "," + std::to_string(r.pixelY)});
     }
     return t;
+}
+
+TextTable mergeTable(const PathRecord& rec) {
+    TextTable t;
+    t.header = {"merge", "k",         "at", "light vertex", "y position", "d / r", "path",
+                "f/p",   "= factors", "w",  "w explicit",   "w f/p"};
+    for (const MergeRecord& m : rec.merges) {
+        const std::string y = "y" + std::to_string(m.s - 1);
+        t.rows.push_back({y + "~" + m.eyeVertex + " (" + std::to_string(m.s) + "," + std::to_string(m.t) + ")",
+                          std::to_string(m.k), m.eyeVertex,
+                          y + " of subpath " + std::to_string(m.lightPath) + " (pixel " +
+                              std::to_string(m.lightPixelX) + "," + std::to_string(m.lightPixelY) + ")",
+                          formatVec(m.position), formatNumber(m.distance) + " / " + formatNumber(m.radius),
+                          m.pathClass + (m.inClass ? "" : " (filtered)"), formatRgb(m.unweighted),
+                          factorList(m.factors), formatNumber(m.weight), formatNumber(m.weightExplicit),
+                          formatRgb(m.weighted)});
+    }
+    return t;
+}
+
+std::string mergeDensityList(const MergeRecord& m) {
+    std::string out = "p_j:";
+    for (size_t j = 0; j < m.pdfs.size(); ++j) out += " " + formatNumber(m.pdfs[j]);
+    out += "   p_merge(j):";
+    for (size_t j = 0; j < m.mergePdfs.size(); ++j) out += " " + formatNumber(m.mergePdfs[j]);
+    return out;
 }
 
 float drawTable(Canvas& c, float x, float y, const TextTable& table, float scale, int highlightRow,

@@ -26,6 +26,14 @@ std::string densityList(const TechniqueRecord& t);
 std::string densityMeasures(const PathRecord& rec, size_t row);
 // "beta(y1)=0.5 x fs(y1)=(..) x G(y1,z2)=0.3 x ...": the factors whose product is f/p.
 std::string factorList(const TechniqueRecord& t);
+std::string factorList(const std::vector<FactorRecord>& factors);
+// One row per merge (rec.merges): the eye vertex, the stored light vertex
+// (its subpath, the pixel that traced it, its depth, position, distance),
+// the merged path's class, f/p and its factors (kernel 1/(pi r^2 N_L)
+// included), the weight used and the explicit one, w f/p.
+TextTable mergeTable(const PathRecord& rec);
+// The merged path's densities: the connections' p_j and the merges' p_merge(j).
+std::string mergeDensityList(const MergeRecord& m);
 
 // Draws the table with its top-left corner at (x, y); rows in `highlight`
 // get a light background. Returns the height used.

@@ -188,6 +188,18 @@ ProjectedPath SceneView::draw(Canvas& canvas, const Rect& area, int fbHeight, co
                 if (hi && overlay.labels) canvas.label(p->x + 8, p->y - 18, "y0 (s=1)", 2, kLightPathColour, kLabelBox);
             }
     }
+    // Merges (PPM, BPM, VCM): each merged light subpath from the store, thin and
+    // dashed, and the merge of y_{s-1} with z_{t-1} coloured by the MIS weight.
+    for (const MergeRecord& m : rec->merges) {
+        if (!eyeOn(size_t(m.t - 1)) || m.t - 1 >= int(rec->eye.size())) continue;
+        for (size_t i = 1; i < m.light.size(); ++i)
+            seg(m.light[i - 1].p, m.light[i].p, 1.5f, kMergePathColour, true, false);
+        seg(m.position, rec->eye[size_t(m.t - 1)].p, 4.f, weightColour(m.weight), false, true);
+        if (auto p = project(vp, area, m.position)) {
+            canvas.disc(*p, 4.5f, kOutline);
+            canvas.disc(*p, 3.f, kMergePathColour);
+        }
+    }
     for (auto& [p, t] : rings) {
         bool hi = highlighted(*t);
         if (hi) canvas.ring(p, 13.f, 6.f, kWhite);

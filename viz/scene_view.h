@@ -18,6 +18,7 @@ namespace pl::viz {
 
 inline const Colour kLightPathColour{1.0f, 0.55f, 0.10f, 1.f};
 inline const Colour kEyePathColour{0.25f, 0.65f, 1.0f, 1.f};
+inline const Colour kMergePathColour{0.85f, 0.45f, 1.0f, 0.9f};  // merged light subpaths (vertex merging)
 inline const Colour kBlockedColour{0.85f, 0.85f, 0.85f, 1.f};
 inline const Colour kSceneBackground{0.16f, 0.16f, 0.18f, 1.f};
 

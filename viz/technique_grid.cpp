@@ -182,7 +182,7 @@ void TechniqueGrid::drawMergeColumn(Canvas& c, const GridLayout& l, const Techni
         } else {
             c.rect(thumb, Colour(0.f, 0.f, 0.f, 1.f));
         }
-        c.text(cell.x0 + 3.f * u, thumb.y1 + 2.f * u, "merge", ts, kText);
+        c.text(cell.x0 + 3.f * u, thumb.y1 + 2.f * u, "m" + std::to_string(k), ts, kText);  // as in --techniques
         if (plan.mergePossible()) {  // the on/off box, as an (s,t) cell's (TechniqueMask mN)
             Rect cb = l.checkbox(k, l.mergeIndex());
             c.rect(cb, Colour(0.05f, 0.05f, 0.05f, 1.f));
