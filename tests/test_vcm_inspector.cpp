@@ -109,8 +109,16 @@ TEST(VcmInspector, MergeFactorsMultiplyToTheUnweightedValue) {
 // j = 1..k-1) sums to 1 over the techniques the mask leaves on.
 TEST(VcmInspector, WeightsOfTheActiveTechniquesSumToOne) {
     Scene scene = scenes::loadScene("cornell-smallvcm-diffuse", 10, 8);
-    for (const char* mask : {"all", "all,-m3", "all,-m", "all,-s2t2,-m4", "all,-k3"}) {
-        const RenderSettings st = settings(Algorithm::VCM, mask);
+    struct Case {
+        Algorithm a;
+        const char* mask;
+    };
+    const Case cases[] = {{Algorithm::VCM, "all"},           {Algorithm::VCM, "all,-m3"}, {Algorithm::VCM, "all,-m"},
+                          {Algorithm::VCM, "all,-s2t2,-m4"}, {Algorithm::VCM, "all,-k3"}, {Algorithm::BPM, "all,-m3"},
+                          {Algorithm::BPM, "all"},           {Algorithm::PPM, "all,-m2"}};
+    for (const Case& cs : cases) {
+        const char* mask = cs.mask;
+        const RenderSettings st = settings(cs.a, mask);
         SampleReplay replay(scene, st, 2);
         const VcmWeights& w = replay.merging()->weights();
         int paths = 0, caught = 0;
@@ -133,7 +141,7 @@ TEST(VcmInspector, WeightsOfTheActiveTechniquesSumToOne) {
                 const TechniquePlan& plan = replay.integrator().plan();
                 for (const MergeRecord& m : rec.merges) EXPECT_GE(plan.mergeSlot(m.k), 0) << mask;
             }
-        EXPECT_GT(paths, 50) << mask;
+        EXPECT_GT(paths, cs.a == Algorithm::VCM ? 50 : 10) << mask;
         EXPECT_GT(caught, 0) << mask << ": leaving out s = 0 and 1 is caught";
     }
 }
