@@ -99,7 +99,8 @@ private:
     void sceneControls();
     void renderControls();
     bool renderMergeControls(RenderSettings& s);
-    void mergeCellHover(const TechniquePlan& plan, int k);
+    void mergeTable();
+    void mergeCellHover(const TechniquePlan& plan, int k, bool checkbox);
     void runControls();
     void displayControls();
     void referenceControls();

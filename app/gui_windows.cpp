@@ -567,6 +567,7 @@ void GuiApp::gridHover() {
     } else if (hit.kind == viz::GridHit::Row) {
         std::vector<Technique> list;
         for (int s = 0; s <= hit.k + 1; ++s) list.push_back({s, hit.k + 1 - s});
+        if (usesMerging(st_.settings.algorithm) && hit.k >= 2) list.push_back(Technique::mergeCell(hit.k));  // as kN
         ImGui::SetTooltip("k=%d: %s\n(a header switches its techniques off when any is on, else on)", hit.k,
                           toggleDescription(list).c_str());
         if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) toggleTechniques(list);
@@ -584,7 +585,7 @@ void GuiApp::gridHover() {
 void GuiApp::gridCellHover(const viz::GridHit& hit) {
     const int K = st_.settings.maxLength;
     TechniquePlan plan = uiPlan();
-    if (hit.merge) return mergeCellHover(plan, hit.k);
+    if (hit.merge) return mergeCellHover(plan, hit.k, hit.kind == viz::GridHit::Checkbox);
     Technique t{hit.s, hit.t};
     const TechniqueInfo& info = plan.info(t.s, t.t);
     nextHovered_ = t;
@@ -615,13 +616,16 @@ void GuiApp::gridCellHover(const viz::GridHit& hit) {
     }
 }
 
-// A merging cell: all merges of length k; a click opens it large.
-void GuiApp::mergeCellHover(const TechniquePlan& plan, int k) {
+// A merging cell: all merges of length k; a click on the box switches them
+// on/off (the techniques string's mK), elsewhere opens the cell large.
+void GuiApp::mergeCellHover(const TechniquePlan& plan, int k, bool checkbox) {
     const Technique m = Technique::mergeCell(k);
     nextHovered_ = m;
     std::string tip = techniqueName(m);
-    if (plan.mergeSlot(k) < 0) {
+    if (!plan.mergePossible()) {
         tip += "\nimpossible: merging needs a non-specular surface";
+    } else if (!plan.mergeEnabled(k)) {
+        tip += "\noff (click the box to switch it on: m" + std::to_string(k) + ")";
     } else {
         tip += "\nslot " + std::to_string(plan.mergeSlot(k)) +
                ": every merge of an eye vertex with the light vertices within the radius";
@@ -629,7 +633,14 @@ void GuiApp::mergeCellHover(const TechniquePlan& plan, int k) {
             if (pt == m) tip += "\ndropped: " + counterText(c);
     }
     ImGui::SetTooltip("%s", tip.c_str());
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && plan.mergeSlot(k) >= 0) st_.largeTechnique = m;
+    if (!ImGui::IsMouseClicked(ImGuiMouseButton_Left) || !plan.mergePossible()) return;
+    if (checkbox) {
+        TechniqueMask mask = TechniqueMask::parse(st_.settings.techniques, st_.settings.maxLength);
+        mask.setMerge(k, !mask.mergeEnabled(k));
+        setTechniques(mask);
+    } else if (plan.mergeSlot(k) >= 0) {
+        st_.largeTechnique = m;
+    }
 }
 
 // Error against time while a reference is loaded: the running configuration's
@@ -750,6 +761,11 @@ void GuiApp::inspectorWindow() {
     ImGui::TextUnformatted("techniques (hover (s,t) for the competing densities)");
     inspectorTable("techniques", viz::techniqueTable(*record_), true, rv);
     ImGui::Text("pixel sum (t >= 2): (%.5g %.5g %.5g)", record_->pixelSum.x, record_->pixelSum.y, record_->pixelSum.z);
+    if (!record_->merges.empty()) {  // PPM, BPM, VCM: every merge at every eye vertex
+        ImGui::Text("merges (r = %.5g; hover a merge for its densities)", record_->mergeRadius);
+        mergeTable();
+        ImGui::Text("merge sum: (%.5g %.5g %.5g)", record_->mergeSum.x, record_->mergeSum.y, record_->mergeSum.z);
+    }
     ImGui::End();
 }
 
@@ -841,6 +857,28 @@ void GuiApp::inspectorTable(const char* id, const viz::TextTable& t, bool techni
             }
             if (!techniques && (c == 4 || c == 5) && ImGui::IsItemHovered())
                 ImGui::SetTooltip("%s", viz::densityMeasures(*record_, r).c_str());
+        }
+    }
+    ImGui::EndTable();
+}
+
+// The merges of the inspected sample; hovering a row shows the merged path's densities.
+void GuiApp::mergeTable() {
+    const viz::TextTable t = viz::mergeTable(*record_);
+    ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit |
+                            ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY;
+    float height = std::min(ImGui::GetTextLineHeightWithSpacing() * float(t.rows.size() + 2), 260.f);
+    if (!ImGui::BeginTable("merges", int(t.header.size()), flags, ImVec2(0, height))) return;
+    ImGui::TableSetupScrollFreeze(1, 1);
+    for (auto& h : t.header) ImGui::TableSetupColumn(h.c_str());
+    ImGui::TableHeadersRow();
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        ImGui::TableNextRow();
+        for (size_t c = 0; c < t.rows[r].size(); ++c) {
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(t.rows[r][c].c_str());
+            if (c == 0 && ImGui::IsItemHovered())
+                ImGui::SetTooltip("%s", viz::mergeDensityList(record_->merges[r]).c_str());
         }
     }
     ImGui::EndTable();
