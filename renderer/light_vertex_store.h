@@ -55,6 +55,8 @@ public:
     const StoredLightPath& path(uint32_t i) const { return paths_[i]; }
     size_t vertexCount() const { return vertices_.size(); }
     size_t mergeableCount() const { return mergeable_.size(); }
+    // The i-th mergeable vertex (i < mergeableCount()), as an index for vertex().
+    uint32_t mergeable(size_t i) const { return mergeable_[i]; }
     size_t bytes() const;  // vertices, subpaths and the tree's index
 
     // The mergeable vertices within distance r of p, into `out` (in the tree's order).

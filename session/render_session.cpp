@@ -164,6 +164,26 @@ void RenderSession::setErrorHistory(std::vector<ErrorCurve> curves) {
     wake_.notify_all();
 }
 
+void RenderSession::requestLightVertices(size_t budget) {
+    {
+        std::lock_guard lk(mutex_);
+        if (budget == lightVertexBudget_) return;
+        lightVertexBudget_ = budget;
+        ++commands_;
+    }
+    wake_.notify_all();
+}
+
+void RenderSession::requestMergeQuery(std::optional<MergeQuery> q) {
+    {
+        std::lock_guard lk(mutex_);
+        if (q == mergeQuery_) return;
+        mergeQuery_ = std::move(q);
+        ++commands_;
+    }
+    wake_.notify_all();
+}
+
 std::shared_ptr<const SessionSnapshot> RenderSession::snapshot() const {
     std::lock_guard lk(mutex_);
     if ((restart_ || resetRequested_ || quit_) && renderer_) renderer_->cancel();
@@ -251,6 +271,8 @@ void RenderSession::publish(bool withTechniques) {
     TechniqueImageRequest request;
     std::shared_ptr<const SessionSnapshot> previous;
     std::shared_ptr<const ReferenceImages> reference;
+    size_t budget = 0;
+    std::optional<MergeQuery> query;
     {
         std::lock_guard lk(mutex_);
         reference = reference_;
@@ -262,6 +284,8 @@ void RenderSession::publish(bool withTechniques) {
         if (restoredHistory_) history_ = std::move(restoredHistory_);
         request = request_;
         requestChanged_ = false;
+        budget = lightVertexBudget_;
+        query = mergeQuery_;
         snap->commands = commands_;
         previous = snapshot_;
         snap->stats.generation = generation_;
@@ -330,6 +354,7 @@ void RenderSession::publish(bool withTechniques) {
             snap->large = previous->large;
         }
         measureError(*snap, reference);
+        takeMergingViews(*snap, *previous, budget, query);
     }
     snap->errorHistory = history_;
     {
@@ -337,6 +362,45 @@ void RenderSession::publish(bool withTechniques) {
         snapshot_ = std::move(snap);
     }
     changed_.notify_all();
+}
+
+// Render thread, between iterations: the store holds the light subpaths of
+// iteration spp - 1 (prepare() replaced it when that iteration began; a
+// cancelled one is followed by a reset, spp = 0). What the previous snapshot
+// took from the same store is carried along.
+void RenderSession::takeMergingViews(SessionSnapshot& snap, const SessionSnapshot& previous, size_t budget,
+                                     const std::optional<MergeQuery>& query) {
+    const VertexMerging* m = renderer_->merging();
+    if (!m) return;
+    const uint64_t spp = snap.stats.spp, generation = snap.stats.generation;
+    if (budget > 0 && spp > 0) {
+        const auto& old = previous.lightVertices;
+        if (old && old->generation == generation && old->iteration == spp - 1 && old->budget == budget) {
+            snap.lightVertices = old;
+        } else {
+            auto cloud =
+                std::make_shared<LightVertexCloud>(takeLightVertexCloud(m->store(), spp - 1, m->radius(), budget));
+            cloud->generation = generation;
+            snap.lightVertices = std::move(cloud);
+        }
+    }
+    if (!query) return;
+    if (previous.merges && previous.merges->generation == generation && previous.merges->query == *query) {
+        snap.merges = previous.merges;
+        return;
+    }
+    std::shared_ptr<MergeQueryResult> result;
+    if (spp > 0 && query->sample == spp - 1) {
+        result = std::make_shared<MergeQueryResult>(answerMergeQuery(m->store(), m->radius(), *query));
+        result->live = true;
+    } else {  // another iteration: its light subpaths traced again (the same numbers, keyed by sample)
+        VertexMerging replay(*scene_, settings_, renderer_->integrator().plan(),
+                             double(scene_->camera.width()) * scene_->camera.height());
+        replay.prepare(query->sample, renderer_->arena());
+        result = std::make_shared<MergeQueryResult>(answerMergeQuery(replay.store(), replay.radius(), *query));
+    }
+    result->generation = generation;
+    snap.merges = std::move(result);
 }
 
 // Error of the published image (the one the user sees) at the checkpoints of

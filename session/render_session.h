@@ -15,6 +15,7 @@
 #include "analysis/convergence.h"
 #include "analysis/error_curve.h"
 #include "background_priority.h"
+#include "light_vertex_view.h"
 #include "renderer/film.h"
 #include "renderer/progressive_renderer.h"
 
@@ -81,6 +82,11 @@ struct SessionSnapshot {
     std::string referenceNote;                                    // why no error is measured, or a caveat
     ErrorCurve errorCurve;                                        // the running configuration (this generation)
     std::shared_ptr<const std::vector<ErrorCurve>> errorHistory;  // earlier configurations, oldest first
+    // Vertex merging (PPM, BPM, VCM) when asked for (requestLightVertices,
+    // requestMergeQuery); null otherwise, for the other algorithms and before
+    // the first iteration (the cloud).
+    std::shared_ptr<const LightVertexCloud> lightVertices;  // the last finished iteration's store
+    std::shared_ptr<const MergeQueryResult> merges;         // the store's answer to the merge query
 };
 
 class RenderSession {
@@ -115,6 +121,14 @@ public:
     // Curves of this many earlier configurations are kept (the oldest goes first).
     static constexpr size_t kErrorHistory = 8;
 
+    // Snapshots carry the mergeable light vertices of the last finished
+    // iteration, at most `budget` of them (0: none), taken between iterations.
+    void requestLightVertices(size_t budget);
+    // Snapshots carry the answer of iteration q.sample's light vertex store
+    // (the render's own after that iteration, else the same store traced
+    // again) to radius queries at q.at; nullopt: none.
+    void requestMergeQuery(std::optional<MergeQuery> q);
+
     std::shared_ptr<const SessionSnapshot> snapshot() const;
     // Blocks until the session is idle (target reached, paused, no scene or
     // failed) with every command applied and the technique images up to date.
@@ -142,6 +156,8 @@ private:
     void cancelLocked();
     void archiveCurve(bool sceneChanged, bool clearFirst);
     void measureError(SessionSnapshot& snap, const std::shared_ptr<const ReferenceImages>& ref);
+    void takeMergingViews(SessionSnapshot& snap, const SessionSnapshot& previous, size_t budget,
+                          const std::optional<MergeQuery>& query);
 
     const int threads_;
     const bool background_;
@@ -156,6 +172,8 @@ private:
     int targetSpp_ = 0;
     double targetSeconds_ = 0;
     TechniqueImageRequest request_;
+    size_t lightVertexBudget_ = 0;
+    std::optional<MergeQuery> mergeQuery_;
     std::shared_ptr<const ReferenceImages> reference_;
     bool referenceChanged_ = false, keepHistory_ = false, clearHistory_ = false;
     // Render-thread state; the pointers change only under mutex_.

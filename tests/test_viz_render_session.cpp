@@ -267,3 +267,139 @@ TEST(RenderSession, SceneAndSettingsAreTheLastCommandedAtEveryMoment) {
     EXPECT_EQ(session.snapshot()->scene, small);
     EXPECT_EQ(session.snapshot()->settings.seed, 19u);
 }
+
+namespace {
+
+RenderSettings vcmSettings(double radius = 0.0) {
+    RenderSettings s = settings(4);
+    s.algorithm = Algorithm::VCM;
+    s.mergeRadius = radius;
+    return s;
+}
+
+// A ProgressiveRenderer on this thread after `iterations` iterations: its store is that of sample iterations - 1.
+std::unique_ptr<ProgressiveRenderer> renderedBy(const Scene& scene, const RenderSettings& s, int iterations) {
+    auto r = std::make_unique<ProgressiveRenderer>(scene, s, false, 2);
+    for (int i = 0; i < iterations; ++i) r->renderIteration();
+    return r;
+}
+
+bool samePoint(const LightVertexPoint& a, const StoredLightVertex& b) {
+    return a.p == b.p && a.beta == b.beta && a.depth == b.depth;
+}
+
+// The cloud is the store's mergeable vertices j * M / n (all of them when n = M), in order.
+bool cloudIsStore(const LightVertexCloud& c, const LightVertexStore& store) {
+    const size_t m = store.mergeableCount(), n = c.points.size();
+    if (c.mergeable != m || n > m) return false;
+    for (size_t j = 0; j < n; ++j)
+        if (!samePoint(c.points[j], store.vertex(store.mergeable(n == m ? j : j * m / n)))) return false;
+    return true;
+}
+
+}  // namespace
+
+TEST(RenderSession, LightVerticesAreTheLastFinishedIterationsStore) {
+    auto scene = smallScene();
+    RenderSession session(2);
+    session.setScene(scene, vcmSettings());
+    session.requestLightVertices(size_t(1) << 30);
+    session.setTarget(3, 0);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    auto snap = session.snapshot();
+    ASSERT_EQ(snap->stats.spp, 3u);
+    ASSERT_TRUE(snap->lightVertices);
+    const LightVertexCloud& cloud = *snap->lightVertices;
+    EXPECT_EQ(cloud.iteration, 2u);
+    EXPECT_EQ(cloud.generation, snap->stats.generation);
+
+    auto ref = renderedBy(*scene, vcmSettings(), 3);
+    const LightVertexStore& store = ref->merging()->store();
+    ASSERT_GT(store.mergeableCount(), 100u);
+    EXPECT_EQ(cloud.stored, store.vertexCount());
+    EXPECT_EQ(cloud.points.size(), store.mergeableCount());  // under the budget: every mergeable vertex
+    EXPECT_TRUE(cloudIsStore(cloud, store));
+    EXPECT_EQ(cloud.radius, ref->merging()->radius());
+    // The check can fail: the previous iteration's store is another one.
+    auto previous = renderedBy(*scene, vcmSettings(), 2);
+    EXPECT_FALSE(cloudIsStore(cloud, previous->merging()->store()));
+
+    // A budget: that many, evenly spread over the store.
+    session.requestLightVertices(50);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    snap = session.snapshot();
+    ASSERT_TRUE(snap->lightVertices);
+    EXPECT_EQ(snap->lightVertices->points.size(), 50u);
+    EXPECT_EQ(snap->lightVertices->budget, 50u);
+    EXPECT_TRUE(cloudIsStore(*snap->lightVertices, store));
+
+    // Off, and for an algorithm without merging: none.
+    session.requestLightVertices(0);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    EXPECT_FALSE(session.snapshot()->lightVertices);
+    session.requestLightVertices(1000);
+    session.setSettings(settings(4));
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    EXPECT_EQ(session.snapshot()->stats.spp, 3u);
+    EXPECT_FALSE(session.snapshot()->lightVertices);
+}
+
+TEST(RenderSession, MergeQueryIsTheStoresOwnAnswer) {
+    auto scene = smallScene();
+    const RenderSettings s = vcmSettings(0.08);  // large enough to find several vertices at 24x24
+    RenderSession session(2);
+    session.setScene(scene, s);
+    session.setTarget(3, 0);
+    auto ref = renderedBy(*scene, s, 3);
+    auto first = renderedBy(*scene, s, 1);
+    const LightVertexStore& store = ref->merging()->store();
+    // Query at some stored vertices (so that something is found) and one point in the air.
+    MergeQuery q;
+    for (size_t j = 0; j < store.mergeableCount(); j += store.mergeableCount() / 5)
+        q.at.push_back(store.vertex(store.mergeable(j)).p);
+    q.at.push_back(scene->bounds().center);
+    for (uint64_t sample : {2u, 0u}) {  // the render's own store (the last iteration), then a replay
+        q.sample = sample;
+        session.requestMergeQuery(q);
+        ASSERT_TRUE(session.waitUntilIdle(120));
+        auto snap = session.snapshot();
+        ASSERT_TRUE(snap->merges);
+        const MergeQueryResult& m = *snap->merges;
+        EXPECT_TRUE(m.query == q);
+        EXPECT_EQ(m.live, sample == 2);
+        const VertexMerging& vm = *(sample == 2 ? ref : first)->merging();
+        EXPECT_EQ(m.radius, vm.radius());
+        ASSERT_EQ(m.found.size(), q.at.size());
+        size_t total = 0;
+        std::vector<uint32_t> expect;
+        for (size_t k = 0; k < q.at.size(); ++k) {
+            vm.store().query(q.at[k], float(vm.radius()), expect);
+            ASSERT_EQ(m.found[k].size(), expect.size()) << k;
+            for (size_t i = 0; i < expect.size(); ++i)
+                EXPECT_TRUE(samePoint(m.found[k][i], vm.store().vertex(expect[i])));
+            // Independently: the mergeable vertices within r, by brute force.
+            size_t within = 0;
+            for (size_t j = 0; j < vm.store().mergeableCount(); ++j) {
+                const Vec3 d = vm.store().vertex(vm.store().mergeable(j)).p - q.at[k];
+                within += glm::dot(d, d) < float(vm.radius()) * float(vm.radius());
+            }
+            EXPECT_EQ(m.found[k].size(), within) << k;
+            if (sample == 2 && k + 1 < q.at.size()) EXPECT_GE(m.found[k].size(), 1u) << k;  // at least itself
+            total += m.found[k].size();
+        }
+        EXPECT_GT(total, 0u);
+    }
+    // A new seed restarts: the answer is taken again, from the new store.
+    RenderSettings s2 = s;
+    s2.seed = 8;
+    auto old = session.snapshot()->merges;
+    session.setSettings(s2);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    auto snap = session.snapshot();
+    ASSERT_TRUE(snap->merges);
+    EXPECT_EQ(snap->merges->generation, snap->stats.generation);
+    EXPECT_NE(snap->merges->generation, old->generation);
+    session.requestMergeQuery(std::nullopt);
+    ASSERT_TRUE(session.waitUntilIdle(120));
+    EXPECT_FALSE(session.snapshot()->merges);
+}

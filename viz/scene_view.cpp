@@ -58,6 +58,12 @@ void SceneView::setScene(std::shared_ptr<const Scene> scene) {
     geometry_ = scene_ ? std::make_unique<SceneGeometry>(*scene_) : nullptr;
 }
 
+void SceneView::setLightVertices(std::shared_ptr<const LightVertexCloud> cloud, LightVertexColouring colouring) {
+    if (!cloud && !points_) return;
+    if (!points_) points_ = std::make_unique<LightVertexPoints>();
+    points_->set(std::move(cloud), colouring);
+}
+
 glm::mat4 SceneView::viewProjection(const OrbitCamera& cam, const Rect& area) {
     return cam.projection(area.width() / std::max(area.height(), 1.f)) * cam.view();
 }
@@ -88,6 +94,7 @@ ProjectedPath SceneView::draw(Canvas& canvas, const Rect& area, int fbHeight, co
     glViewport(vx, vy, vw, vh);
     const glm::mat4 vp = viewProjection(cam, area);
     geometry_->draw(vp, cam.eye(), opt.cutaway);
+    if (points_) points_->draw(vp, cam.eye(), 0.002f * cam.distance, kLightVertexPointSize);
     glViewport(saved[0], saved[1], saved[2], saved[3]);
 
     canvas.pushClip(area);
@@ -144,7 +151,14 @@ ProjectedPath SceneView::draw(Canvas& canvas, const Rect& area, int fbHeight, co
 
     if (overlay.lobe) drawLobe(canvas, vp, area, *overlay.lobe);
     const PathRecord* rec = overlay.record;
+    auto mergeLayer = [&] {
+        if (overlay.merge) out.mergeDiscRadii = drawMergeDiscs(canvas, vp, area, *overlay.merge);
+        if (opt.legend && area.width() > 320 && area.height() > 120)
+            drawMergeLegend(canvas, area, lightVertices(), overlay.merge ? *overlay.merge : MergeOverlay{},
+                            points_ ? points_->colouring() : LightVertexColouring::Depth);
+    };
     if (!rec) {
+        mergeLayer();
         canvas.popClip();
         return out;
     }
@@ -225,6 +239,7 @@ ProjectedPath SceneView::draw(Canvas& canvas, const Rect& area, int fbHeight, co
             canvas.disc(*p, 7.5f, kOutline);
             canvas.disc(*p, 6.f, kEyePathColour);
         }
+    mergeLayer();  // on top: the found light vertices lie under z's marker when r is small
     canvas.popClip();
     if (opt.legend && !rec->techniques.empty() && area.width() > 320 && area.height() > 120) {
         Rect bar{area.x0 + 150.f, area.y1 - 46.f, area.x0 + std::min(area.width() - 30.f, 420.f), area.y1 - 32.f};

@@ -3,13 +3,15 @@
 // frustum and the lights, and, for the path inspector, one sample's light
 // subpath (orange) and eye subpath (blue) with labelled vertices y0.., z0..,
 // each technique's connecting segment coloured by its MIS weight (viridis)
-// and blocked shadow rays dashed.
+// and blocked shadow rays dashed; for vertex merging, the stored light
+// vertices and the merge radius (merge_overlay.h).
 #pragma once
 #include <memory>
 #include <optional>
 #include <vector>
 #include "canvas.h"
 #include "lobe_view.h"
+#include "merge_overlay.h"
 #include "orbit_camera.h"
 #include "path_steps.h"
 #include "scene_geometry.h"
@@ -32,7 +34,8 @@ struct PathOverlay {
     const PathReveal* reveal = nullptr;  // null: everything
     std::optional<Technique> highlight;  // hovered grid cell or table row
     bool labels = true;
-    const LobeOverlay* lobe = nullptr;  // the lobe at a selected vertex (lobe_view.h)
+    const LobeOverlay* lobe = nullptr;    // the lobe at a selected vertex (lobe_view.h)
+    const MergeOverlay* merge = nullptr;  // the merge radius at the inspected eye vertices (merge_overlay.h)
 };
 
 // Where the overlay went on screen (hit tests; tests compare it with the record).
@@ -43,6 +46,7 @@ struct ProjectedPath {
         glm::vec2 a, b;
     };
     std::vector<Segment> connections;
+    std::vector<float> mergeDiscRadii;  // pixels, per merge point (drawMergeDiscs)
     std::optional<int> techniqueNear(glm::vec2 p, float radius) const;
 };
 
@@ -50,6 +54,9 @@ class SceneView {
 public:
     void setScene(std::shared_ptr<const Scene> scene);  // rebuilds the GPU copy when it changes
     const Scene* scene() const { return scene_.get(); }
+    // The stored light vertices drawn as points (null: none); uploads when changed.
+    void setLightVertices(std::shared_ptr<const LightVertexCloud> cloud, LightVertexColouring colouring);
+    const LightVertexCloud* lightVertices() const { return points_ ? points_->cloud() : nullptr; }
 
     static glm::mat4 viewProjection(const OrbitCamera& cam, const Rect& area);
     // Screen position of p in `area`; nullopt behind the camera.
@@ -64,6 +71,7 @@ public:
 private:
     std::shared_ptr<const Scene> scene_;
     std::unique_ptr<SceneGeometry> geometry_;
+    std::unique_ptr<LightVertexPoints> points_;  // created with the first cloud
 };
 
 }  // namespace pl::viz
