@@ -17,7 +17,7 @@ enum class LightVertexColouring { Depth, Throughput };
 const char* lightVertexColouringName(LightVertexColouring c);                     // "depth", "throughput"
 bool parseLightVertexColouring(const std::string& s, LightVertexColouring& out);  // false: unknown
 
-inline const Colour kMergeDiscColour{0.35f, 1.0f, 0.55f, 1.f};
+inline const Colour kMergeDiscColour{1.0f, 0.3f, 0.7f, 1.f};
 inline const Colour kMergeFoundOutline{1.f, 1.f, 1.f, 1.f};
 inline constexpr float kLightVertexPointSize = 2.f;  // pixels
 
