@@ -434,6 +434,7 @@ void GuiApp::update(bool spreadOverFrames) {
         steps_.clear();
         recordPixel_ = {-1, -1};
     }
+    requestMergingViews(s);
 }
 
 void GuiApp::drawSceneInto(viz::Canvas& c, const viz::Rect& area, int fbHeight, bool labels) {
@@ -447,6 +448,8 @@ void GuiApp::drawSceneInto(viz::Canvas& c, const viz::Rect& area, int fbHeight, 
     overlay.highlight = hovered_;
     overlay.labels = labels;
     if (record_) overlay.lobe = lobePicker_.overlay();
+    mergeOverlay_.labels = labels;
+    if (mergeOverlay_.merges) overlay.merge = &mergeOverlay_;
     viz::SceneViewOptions opt;
     opt.cutaway = st_.cutaway;
     projected_ = sceneView_.draw(c, area, fbHeight, orbit_, opt, overlay);

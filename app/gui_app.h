@@ -149,6 +149,9 @@ private:
     void drawGridInto(viz::Canvas& c);
     void drawSceneInto(viz::Canvas& c, const viz::Rect& area, int fbHeight, bool labels);
     void requestTechniqueImages();
+    // The light vertices and the merge query at the inspected eye vertices (PPM, BPM, VCM).
+    void requestMergingViews(const SessionSnapshot& s);
+    void mergingViewControls();  // the scene window's checkboxes for them
     void drawErrorPlotInto(viz::Canvas& c, const viz::Rect& area, float textScale);
     // Into exportFb_ (width x height), read back.
     viz::Rgba8Image drawOffscreen(int width, int height, const std::function<void(viz::Canvas&)>& draw);
@@ -185,6 +188,9 @@ private:
     // Path inspector
     std::optional<PathRecord> record_;
     std::vector<viz::PathStep> steps_;
+    std::optional<MergeQuery> mergeQuery_;            // asked of the session for the inspected sample
+    viz::MergeOverlay mergeOverlay_;                  // its answer, once the session gave it
+    std::shared_ptr<const MergeQueryResult> merges_;  // keeps mergeOverlay_.merges alive
     glm::ivec2 recordPixel_{-1, -1};
     uint64_t recordSample_ = ~0ull, recordGeneration_ = ~0ull;
     std::optional<Technique> hovered_;  // grid cell / table row / 3D connection under the mouse

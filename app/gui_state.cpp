@@ -119,6 +119,9 @@ json stateToJson(const GuiState& s) {
                           {"cutaway", s.cutaway}};
     else
         j["sceneView"] = {{"cutaway", s.cutaway}};
+    j["sceneView"]["lightVertices"] = s.lightVertices;
+    j["sceneView"]["lightVertexColour"] = viz::lightVertexColouringName(s.lightVertexColour);
+    j["sceneView"]["mergeRadius"] = s.mergeRadius;
     j["grid"] = {{"image", viz::techniqueImageName(s.gridKind)}};
     if (s.largeTechnique) j["grid"]["large"] = json::array({s.largeTechnique->s, s.largeTechnique->t});
     j["inspector"] = {{"sample", s.sample}, {"step", s.step}};
@@ -198,10 +201,15 @@ void readDisplay(const Reader& top, GuiState& s) {
     }
 }
 
-// "sceneView": the orbit camera and the cutaway.
+// "sceneView": the orbit camera, the cutaway and vertex merging's overlays.
 void readSceneView(const Reader& top, GuiState& s) {
     Reader v = top.object("sceneView");
     s.cutaway = v.boolean("cutaway", true);
+    s.lightVertices = v.boolean("lightVertices", false);
+    s.mergeRadius = v.boolean("mergeRadius", true);
+    if (const std::string c = v.string("lightVertexColour", "depth");
+        !viz::parseLightVertexColouring(c, s.lightVertexColour))
+        v.fail("lightVertexColour", "unknown colouring '" + c + "' (use depth, throughput)");
     if (v.has("target") || v.has("distance")) {
         viz::OrbitCamera o;
         o.target = v.vector3("target", o.target);

@@ -10,6 +10,7 @@
 #include "analysis/error_curve.h"
 #include "renderer/bpt.h"
 #include "renderer/film.h"
+#include "viz/merge_overlay.h"
 #include "viz/orbit_camera.h"
 #include "viz/render_view.h"
 #include "viz/tone_map.h"
@@ -35,6 +36,11 @@ struct GuiState {
     viz::ImageViewport viewport;
     std::optional<viz::OrbitCamera> orbit;  // none: the scene's default view
     bool cutaway = true;
+    // Vertex merging in the scene view: the last iteration's stored light
+    // vertices, how they are coloured, and the merge radius at the inspected eye vertices.
+    bool lightVertices = false;
+    viz::LightVertexColouring lightVertexColour = viz::LightVertexColouring::Depth;
+    bool mergeRadius = true;
     Film::TechniqueImage gridKind = Film::TechniqueImage::Weighted;
     std::optional<Technique> largeTechnique;  // the grid cell opened large
     std::optional<glm::ivec2> pixel;          // the inspected pixel

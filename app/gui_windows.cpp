@@ -443,6 +443,7 @@ void GuiApp::sceneWindow() {
     ImGui::SameLine();
     ImGui::Checkbox("cutaway (C)", &st_.cutaway);
     ImGui::SameLine();
+    mergingViewControls();
     ImGui::TextColored(kDimColour, "drag: orbit, right-drag: pan, wheel: zoom");
     ImVec2 avail = ImGui::GetContentRegionAvail();
     int w = std::max(16, int(avail.x)), h = std::max(16, int(avail.y));
@@ -452,6 +453,8 @@ void GuiApp::sceneWindow() {
             recordPixel_.y, (unsigned long long)recordSample_, (unsigned long long)recordGeneration_,
             record_ ? st_.step : -2, hovered_ ? hovered_->s : -1, hovered_ ? hovered_->t : -1, int(st_.cutaway), w, h);
     k += " lobe " + std::to_string(lobePicker_.version());
+    k += key(" merging %p %p %d", (const void*)sceneView_.lightVertices(), (const void*)mergeOverlay_.merges,
+             int(st_.lightVertexColour));
     if (k != sceneKey_) {
         sceneFb_.resize(w, h);
         sceneFb_.bind();

@@ -4,7 +4,9 @@
 namespace pl {
 
 namespace {
-LightVertexPoint pointOf(const StoredLightVertex& v) { return {v.p, v.beta, v.depth}; }
+LightVertexPoint pointOf(const StoredLightVertex& v) {
+    return {v.p, glm::dot(v.n, v.wi) < 0.f ? -v.n : v.n, v.beta, v.depth};
+}
 }  // namespace
 
 LightVertexCloud takeLightVertexCloud(const LightVertexStore& store, uint64_t iteration, double radius, size_t budget) {

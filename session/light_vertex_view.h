@@ -12,6 +12,7 @@ namespace pl {
 
 struct LightVertexPoint {
     Vec3 p{0.f};
+    Vec3 n{0.f};         // the surface normal on the side the light arrived from
     Rgb beta{0.f};       // the stored throughput (the photon's power times N_L)
     uint16_t depth = 0;  // i of y_i
 };

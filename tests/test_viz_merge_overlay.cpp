@@ -2,7 +2,7 @@
 // known small set of light vertices: each stored vertex is a point of its
 // depth's colour where glm's lookAt/perspective (the textbook pipeline)
 // projects it, nothing changes anywhere else, a vertex behind a wall is
-// hidden; the merge radius r is a disc whose projected radius is the closed
+// hidden, and so is one whose lit side faces away; the merge radius r is a disc whose projected radius is the closed
 // form r f / d of a disc facing the camera at distance d, and the vertices
 // the query found are drawn on it. Each check is also run on a variant that
 // must fail (no cloud, an edge-on disc).
@@ -82,13 +82,19 @@ TEST_F(MergeOverlayTest, StoredVerticesArePointsWhereTheyAreAndNowhereElse) {
     const float s = 0.25f * b.radius;
     const Vec3 at[4] = {b.center + Vec3(s, 0, 0), b.center + Vec3(-s, 0, 0.5f * s), b.center + Vec3(0, s, -0.5f * s),
                         b.center + Vec3(0, -s, 0)};
-    for (int i = 0; i < 4; ++i) cloud->points.push_back({at[i], Rgb(1.f), uint16_t(i + 1)});
+    auto facing = [&](const Vec3& p) { return glm::normalize(cam.eye() - p); };
+    for (int i = 0; i < 4; ++i) cloud->points.push_back({at[i], facing(at[i]), Rgb(1.f), uint16_t(i + 1)});
     // A fifth behind the wall the view looks at: the ray from the eye through the centre, past its hit.
     const Vec3 dir = glm::normalize(b.center - cam.eye());
     Hit hit;
     ASSERT_TRUE(scene_->intersect(b.center, dir, 1e-4f, 1e30f, hit));
     const Vec3 behind = hit.p + dir * (0.05f * b.radius);
-    cloud->points.push_back({behind, Rgb(1.f), 1});
+    cloud->points.push_back({behind, facing(behind), Rgb(1.f), 1});
+    // A sixth in the air whose lit side faces away (as on a cut-away wall): not drawn.
+    const Vec3 away = b.center + Vec3(0, 0, s);
+    cloud->points.push_back({away, -facing(away), Rgb(1.f), 1});
+    const float size = lightVertexPointSize(cloud->points.size(), {0, 0, float(W), float(H)});
+    EXPECT_EQ(size, 3.f);
 
     const Rgba8Image bare = draw(cam, nullptr, nullptr);
     const Rgba8Image shot = draw(cam, cloud, nullptr);
@@ -101,8 +107,11 @@ TEST_F(MergeOverlayTest, StoredVerticesArePointsWhereTheyAreAndNowhereElse) {
             << "y" << i + 1 << " at " << p.x << "," << p.y;
         EXPECT_FALSE(near(bare.at(int(p.x), int(p.y)), depthColour(i + 1))) << "the check fails without the cloud";
     }
-    const glm::vec2 hidden = where[4];
-    EXPECT_TRUE(samePixel(shot, bare, int(hidden.x), int(hidden.y))) << "a vertex behind the wall shows";
+    for (int i : {4, 5}) {
+        const glm::vec2 hidden = where[size_t(i)];
+        EXPECT_TRUE(samePixel(shot, bare, int(hidden.x), int(hidden.y)))
+            << (i == 4 ? "a vertex behind the wall shows" : "a vertex lit from behind shows");
+    }
     // Nothing else changed: every differing pixel is within the point size of a visible vertex.
     int differing = 0;
     for (int y = 0; y < H; ++y)
@@ -111,12 +120,12 @@ TEST_F(MergeOverlayTest, StoredVerticesArePointsWhereTheyAreAndNowhereElse) {
             ++differing;
             bool close = false;
             for (int i = 0; i < 4; ++i)
-                close |= std::abs(float(x) + 0.5f - where[size_t(i)].x) <= kLightVertexPointSize &&
-                         std::abs(float(y) + 0.5f - where[size_t(i)].y) <= kLightVertexPointSize;
+                close |= std::abs(float(x) + 0.5f - where[size_t(i)].x) <= 0.5f * size + 0.01f &&
+                         std::abs(float(y) + 0.5f - where[size_t(i)].y) <= 0.5f * size + 0.01f;
             EXPECT_TRUE(close) << "pixel " << x << "," << y << " changed away from every vertex";
         }
     EXPECT_GE(differing, 4);
-    EXPECT_LE(differing, 4 * 9);
+    EXPECT_LE(differing, 4 * int((size + 1) * (size + 1)));
 }
 
 TEST_F(MergeOverlayTest, MergeDiscHasTheProjectedRadiusOfRAndShowsTheFoundVertices) {
@@ -135,7 +144,7 @@ TEST_F(MergeOverlayTest, MergeDiscHasTheProjectedRadiusOfRAndShowsTheFoundVertic
     const Vec3 toEye = glm::normalize(cam.eye() - b.center);
     const Frame frame(toEye);
     const Vec3 inside = b.center + 0.6f * r * frame.s;  // found by the query (given here)
-    m.found = {{LightVertexPoint{inside, Rgb(1.f), 2}}};
+    m.found = {{LightVertexPoint{inside, toEye, Rgb(1.f), 2}}};
     MergeOverlay o;
     o.merges = &m;
     o.normals = {toEye};

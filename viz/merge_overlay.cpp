@@ -10,7 +10,8 @@ namespace pl::viz {
 namespace {
 const char* kVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPos;
-layout(location = 1) in vec4 aColour;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec4 aColour;
 uniform mat4 uViewProj;
 uniform vec3 uEye;
 uniform float uLift;
@@ -18,8 +19,11 @@ uniform float uSize;
 out vec4 vColour;
 void main() {
     vColour = aColour;
-    vec3 p = aPos + uLift * normalize(uEye - aPos);
+    vec3 toEye = normalize(uEye - aPos);
+    vec3 p = aPos + uLift * toEye;
     gl_Position = uViewProj * vec4(p, 1.0);
+    // The lit side turned away: behind its own surface (or on a cut-away face).
+    if (dot(aNormal, toEye) < 0.0) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
     gl_PointSize = uSize;
 }
 )";
@@ -30,7 +34,7 @@ void main() { fragColour = vec4(vColour.rgb, 1.0); }
 )";
 
 struct PointVertex {
-    Vec3 p;
+    Vec3 p, n;
     glm::vec4 c;
 };
 
@@ -73,6 +77,12 @@ Colour throughputColour(const Rgb& beta) {
     return {srgbEncode(c.x), srgbEncode(c.y), srgbEncode(c.z), 1.f};
 }
 
+float lightVertexPointSize(size_t count, const Rect& area) {
+    if (count == 0) return 1.f;
+    const float s = std::sqrt(0.25f * area.width() * area.height() / float(count));
+    return std::clamp(std::floor(s), 1.f, 3.f);
+}
+
 Colour lightVertexColour(const LightVertexPoint& v, LightVertexColouring c) {
     return c == LightVertexColouring::Depth ? depthColour(v.depth) : throughputColour(v.beta);
 }
@@ -86,7 +96,10 @@ LightVertexPoints::LightVertexPoints() : shader_(std::make_unique<ShaderProgram>
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(PointVertex),
                           reinterpret_cast<void*>(offsetof(PointVertex, p)));
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(PointVertex),
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(PointVertex),
+                          reinterpret_cast<void*>(offsetof(PointVertex, n)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(PointVertex),
                           reinterpret_cast<void*>(offsetof(PointVertex, c)));
     glBindVertexArray(0);
 }
@@ -103,7 +116,7 @@ void LightVertexPoints::set(std::shared_ptr<const LightVertexCloud> cloud, Light
     std::vector<PointVertex> v;
     if (cloud_) {
         v.reserve(cloud_->points.size());
-        for (const LightVertexPoint& p : cloud_->points) v.push_back({p.p, lightVertexColour(p, colouring_)});
+        for (const LightVertexPoint& p : cloud_->points) v.push_back({p.p, p.n, lightVertexColour(p, colouring_)});
     }
     count_ = v.size();
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);

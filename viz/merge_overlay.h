@@ -19,13 +19,15 @@ bool parseLightVertexColouring(const std::string& s, LightVertexColouring& out);
 
 inline const Colour kMergeDiscColour{1.0f, 0.3f, 0.7f, 1.f};
 inline const Colour kMergeFoundOutline{1.f, 1.f, 1.f, 1.f};
-inline constexpr float kLightVertexPointSize = 2.f;  // pixels
 
 // y1, y2, y3 and y4 and deeper, distinct from the subpath colours.
 Colour depthColour(int depth);
 // The throughput's hue: beta over its largest component, display-encoded.
 Colour throughputColour(const Rgb& beta);
 Colour lightVertexColour(const LightVertexPoint& v, LightVertexColouring c);
+// Points of 1 to 3 pixels, smaller the more there are (a dense cloud still
+// shows where it is denser): the whole pixels of sqrt(area / (4 count)).
+float lightVertexPointSize(size_t count, const Rect& area);
 
 // The cloud on the GPU, drawn as points of `pointSize` pixels (3D pass, with depth).
 class LightVertexPoints {
@@ -39,7 +41,8 @@ public:
     const LightVertexCloud* cloud() const { return cloud_.get(); }
     LightVertexColouring colouring() const { return colouring_; }
     // Each point moved towards the viewer by `lift` (world units) so that it
-    // wins the depth test against the surface it lies on.
+    // wins the depth test against the surface it lies on; a point whose lit
+    // side faces away from the viewer is not drawn.
     void draw(const glm::mat4& viewProj, const Vec3& eye, float lift, float pointSize) const;
 
 private:

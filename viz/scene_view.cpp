@@ -94,7 +94,9 @@ ProjectedPath SceneView::draw(Canvas& canvas, const Rect& area, int fbHeight, co
     glViewport(vx, vy, vw, vh);
     const glm::mat4 vp = viewProjection(cam, area);
     geometry_->draw(vp, cam.eye(), opt.cutaway);
-    if (points_) points_->draw(vp, cam.eye(), 0.002f * cam.distance, kLightVertexPointSize);
+    if (points_ && points_->cloud())
+        points_->draw(vp, cam.eye(), 0.002f * cam.distance,
+                      lightVertexPointSize(points_->cloud()->points.size(), area));
     glViewport(saved[0], saved[1], saved[2], saved[3]);
 
     canvas.pushClip(area);
