@@ -75,6 +75,9 @@ std::string GuiApp::perform(const GuiAction& a) {
         break;
     case Kind::Step: st_.step = int(a.step); break;  // the step buttons (the inspector clamps it)
     case Kind::Grid: (void)viz::parseTechniqueImage(a.text, st_.gridKind); break;
+    case Kind::LightVertices: st_.lightVertices = a.flag; break;  // the scene window's checkboxes and combo
+    case Kind::LightVertexColour: (void)viz::parseLightVertexColouring(a.text, st_.lightVertexColour); break;
+    case Kind::MergeRadius: st_.mergeRadius = a.flag; break;
     case Kind::Reset: session_->reset(); break;
     case Kind::Pause:
     case Kind::Resume:

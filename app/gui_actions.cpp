@@ -24,6 +24,9 @@ const std::pair<Kind, const char*> kNames[] = {{Kind::Scene, "scene"},
                                                {Kind::Sample, "sample"},
                                                {Kind::Step, "step"},
                                                {Kind::Grid, "grid"},
+                                               {Kind::LightVertices, "lightVertices"},
+                                               {Kind::LightVertexColour, "lightVertexColour"},
+                                               {Kind::MergeRadius, "mergeRadius"},
                                                {Kind::Reset, "reset"},
                                                {Kind::Pause, "pause"},
                                                {Kind::Resume, "resume"},
@@ -86,6 +89,12 @@ void readArgument(GuiAction& a, const ArgumentReader& r) {
     case Kind::Heuristic: a.text = r.oneOf({"balance", "power", "uniform"}); break;
     case Kind::Display: a.text = r.oneOf({"srgb", "gamma2.2", "linear", "false-colour"}); break;
     case Kind::Grid: a.text = r.oneOf({"weighted", "unweighted", "weight"}); break;
+    case Kind::LightVertexColour: a.text = r.oneOf({"depth", "throughput"}); break;
+    case Kind::LightVertices:
+    case Kind::MergeRadius:
+        if (!r.v.is_boolean()) r.fail("expected true or false");
+        a.flag = r.v.get<bool>();
+        break;
     case Kind::MaxLength: a.integer = uint64_t(r.integer(1, 20)); break;  // the slider's range
     case Kind::Seed:
     case Kind::Sample: a.integer = uint64_t(r.integer(0, 9007199254740992.0)); break;
@@ -152,6 +161,8 @@ std::string GuiAction::describe() const {
     case Kind::Wait:
     case Kind::WaitSpp: return s + " " + std::to_string(integer);
     case Kind::Step: return s + " " + std::to_string(step);
+    case Kind::LightVertices:
+    case Kind::MergeRadius: return s + (flag ? " true" : " false");
     case Kind::Exposure: return s + " " + json(exposure).dump();
     case Kind::Pixel:
     case Kind::Resize: return s + " " + std::to_string(x) + (kind == Kind::Pixel ? "," : "x") + std::to_string(y);

@@ -6,6 +6,7 @@
 //   exposure STOPS       display srgb|gamma2.2|linear|false-colour
 //   pixel [X, Y]         sample N                step N (-1: the whole path)
 //   grid weighted|unweighted|weight              reset  pause  resume
+//   lightVertices true|false   lightVertexColour depth|throughput   mergeRadius true|false
 //   resize [W, H]        loadState FILE          saveState FILE
 //   screenshot FILE.png  wait FRAMES             waitSpp N          quit
 // The window applies them one per frame through the same functions its
@@ -34,6 +35,9 @@ struct GuiAction {
         Sample,
         Step,
         Grid,
+        LightVertices,
+        LightVertexColour,
+        MergeRadius,
         Reset,
         Pause,
         Resume,
@@ -51,6 +55,7 @@ struct GuiAction {
     int64_t step = -1;     // step
     float exposure = 0.f;  // exposure (stops)
     int x = 0, y = 0;      // pixel, window size
+    bool flag = false;     // lightVertices, mergeRadius
 
     std::string describe() const;  // "algorithm pt", "pixel 30,20", "reset"
 };

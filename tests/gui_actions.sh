@@ -38,6 +38,8 @@ check_error range.json '[{"maxLength": 0}]' "action 1" "'maxLength'" "out of ran
 check_error no-arg.json '["exposure"]' "action 1" "'exposure'" "needs an argument"
 check_error truncated.json '[{"wait": ' "not valid JSON"
 check_error object.json '{"actions": []}' "expected a JSON array"
+check_error bad-flag.json '[{"lightVertices": "yes"}]' "action 1" "'lightVertices'" "expected true or false"
+check_error bad-colour.json '[{"lightVertexColour": "power"}]' "action 1" "'lightVertexColour'" "unknown value 'power'"
 err=$("$PL" gui --actions "$tmp/missing.json" 2>&1 >/dev/null)
 [ $? = 2 ] && printf '%s' "$err" | grep -q "missing.json: cannot open" || bad "--actions missing.json: $err"
 err=$(env -u DISPLAY -u WAYLAND_DISPLAY "$PL" gui --actions "$tmp/bad-algorithm.json" 2>&1 >/dev/null)
@@ -73,4 +75,16 @@ done
 grep -A3 '"pixel"' "$tmp/state.json" | tr -d ' \n' | grep -q '\[10,12\]' || bad "saved state lacks the pixel 10,12"
 python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert len(r['actions'])==23 and all(a['ms']>0 and a['residentMB']>0 for a in r['actions'])" \
     "$tmp/report.json" || bad "report"
+
+# 3. Vertex merging's scene-view overlays: set by actions, kept in the saved state.
+cat > "$tmp/merging.json" <<JSON
+[{"algorithm": "vcm"}, {"lightVertices": true}, {"lightVertexColour": "throughput"}, {"mergeRadius": false},
+ {"pixel": [20, 30]}, {"waitSpp": 1}, {"screenshot": "$tmp/merging.png"}, {"saveState": "$tmp/merging-state.json"}, "quit"]
+JSON
+out=$(cd "$tmp" && timeout 300 "$PL" gui --scene cornell-smallvcm --size 48x48 --window-size 1000x700 \
+      --actions "$tmp/merging.json" 2>&1)
+[ $? = 0 ] || bad "gui --actions merging.json: $out"
+"$CHECK" "$tmp/merging.png" 1000 700 || bad "merging screenshot"
+python3 -c "import json,sys; v=json.load(open(sys.argv[1]))['sceneView']; assert v['lightVertices'] is True and v['lightVertexColour']=='throughput' and v['mergeRadius'] is False, v" \
+    "$tmp/merging-state.json" || bad "saved state lacks the merging overlays"
 exit $fail
