@@ -175,6 +175,7 @@ std::vector<float> drawMergeDiscs(Canvas& canvas, const glm::mat4& vp, const Rec
         // The light vertices the store's query found within r: the merge's partners.
         for (const LightVertexPoint& v : m.found[k])
             if (auto p = SceneView::project(vp, area, v.p)) {
+                canvas.disc(*p, 7.f, kOutline);
                 canvas.disc(*p, 5.5f, kMergeFoundOutline);
                 canvas.disc(*p, 4.f, lightVertexColour(v, o.colouring));
             }
@@ -201,9 +202,11 @@ void drawMergeLegend(Canvas& c, const Rect& area, const LightVertexCloud* cloud,
     if (o.merges) {
         size_t found = 0;
         for (const auto& f : o.merges->found) found += f.size();
+        const size_t discs = o.merges->query.at.size();
         lines.push_back("merge radius r = " + fmt("%.4g", o.merges->radius) + " of sample " +
                         std::to_string(o.merges->query.sample) + ": " + std::to_string(found) +
-                        " of its light vertices within r (white rings)");
+                        " of its light vertices within r of " + std::to_string(discs) + " eye vertex" +
+                        (discs == 1 ? "" : "es") + " (white rings)");
     }
     float w = 0.f;
     for (const std::string& s : lines) w = std::max(w, Canvas::textWidth(s, scale));

@@ -25,8 +25,8 @@ Colour depthColour(int depth);
 // The throughput's hue: beta over its largest component, display-encoded.
 Colour throughputColour(const Rgb& beta);
 Colour lightVertexColour(const LightVertexPoint& v, LightVertexColouring c);
-// Points of 1 to 3 pixels, smaller the more there are (a dense cloud still
-// shows where it is denser): the whole pixels of sqrt(area / (4 count)).
+// Points of 1 to 3 pixels, smaller the more there are in view (a dense cloud
+// still shows where it is denser): the whole pixels of sqrt(area / (4 count)).
 float lightVertexPointSize(size_t count, const Rect& area);
 
 // The cloud on the GPU, drawn as points of `pointSize` pixels (3D pass, with depth).

@@ -94,9 +94,12 @@ ProjectedPath SceneView::draw(Canvas& canvas, const Rect& area, int fbHeight, co
     glViewport(vx, vy, vw, vh);
     const glm::mat4 vp = viewProjection(cam, area);
     geometry_->draw(vp, cam.eye(), opt.cutaway);
-    if (points_ && points_->cloud())
-        points_->draw(vp, cam.eye(), 0.002f * cam.distance,
-                      lightVertexPointSize(points_->cloud()->points.size(), area));
+    if (points_ && points_->cloud()) {  // the size from the points in view: zoomed in, fewer and larger
+        size_t inView = 0;
+        for (const LightVertexPoint& v : points_->cloud()->points)
+            if (auto s = project(vp, area, v.p)) inView += area.contains(s->x, s->y);
+        points_->draw(vp, cam.eye(), 0.002f * cam.distance, lightVertexPointSize(inView, area));
+    }
     glViewport(saved[0], saved[1], saved[2], saved[3]);
 
     canvas.pushClip(area);
