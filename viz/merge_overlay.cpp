@@ -205,8 +205,8 @@ void drawMergeLegend(Canvas& c, const Rect& area, const LightVertexCloud* cloud,
         const size_t discs = o.merges->query.at.size();
         lines.push_back("merge radius r = " + fmt("%.4g", o.merges->radius) + " of sample " +
                         std::to_string(o.merges->query.sample) + ": " + std::to_string(found) +
-                        " of its light vertices within r of " + std::to_string(discs) + " eye vertex" +
-                        (discs == 1 ? "" : "es") + " (white rings)");
+                        " of its light vertices within r of " + std::to_string(discs) +
+                        (discs == 1 ? " eye vertex" : " eye vertices") + " (white rings)");
     }
     float w = 0.f;
     for (const std::string& s : lines) w = std::max(w, Canvas::textWidth(s, scale));
