@@ -3,21 +3,22 @@
 // render thread between iterations (render_session.h); the window only asks
 // and shows the answer once it is the one for what it asked.
 #include <imgui.h>
+#include <algorithm>
 #include "gui_app.h"
 
 namespace pl::app {
 
 namespace {
 // The eye vertices z_{t-1}, t = 2 .. K, a merge starts from (VertexMerging::merge):
-// surface, not purely specular; PPM only the first. `selected` >= 0: that one alone.
-void mergePoints(const PathRecord& rec, const RenderSettings& s, int selected, MergeQuery& q, std::vector<Vec3>& n) {
+// surface, not purely specular; PPM only the first. Their indices z_i into `index`.
+void mergePoints(const PathRecord& rec, const RenderSettings& s, MergeQuery& q, std::vector<Vec3>& n,
+                 std::vector<int>& index) {
     for (size_t i = 1; i < rec.eye.size() && int(i) < s.maxLength; ++i) {
         const VertexRecord& z = rec.eye[i];
         if (z.kind != "surface" || z.delta || z.infinite) continue;
-        if (selected < 0 || int(i) == selected) {
-            q.at.push_back(z.p);
-            n.push_back(z.n);
-        }
+        q.at.push_back(z.p);
+        n.push_back(z.n);
+        index.push_back(int(i));
         if (s.algorithm == Algorithm::PPM) break;
     }
 }
@@ -27,13 +28,21 @@ void GuiApp::requestMergingViews(const SessionSnapshot& s) {
     const bool merging = usesMerging(st_.settings.algorithm);
     session_->requestLightVertices(st_.lightVertices && merging ? LightVertexCloud::kDefaultBudget : 0);
     sceneView_.setLightVertices(st_.lightVertices ? s.lightVertices : nullptr, st_.lightVertexColour);
+    // Every merge point of the sample is asked (stepping through the path
+    // does not ask again); the selected eye vertex's disc alone is shown.
     std::optional<MergeQuery> q;
     std::vector<Vec3> normals;
+    std::vector<int> index;
+    int only = -1;
     if (st_.mergeRadius && merging && record_) {
-        const int selected = viz::revealSteps(*record_, steps_, st_.step).currentEye;
         q.emplace();
         q->sample = st_.sample;
-        mergePoints(*record_, st_.settings, selected, *q, normals);
+        mergePoints(*record_, st_.settings, *q, normals, index);
+        const int selected = viz::revealSteps(*record_, steps_, st_.step).currentEye;
+        if (selected >= 0) {
+            const auto it = std::find(index.begin(), index.end(), selected);
+            only = it == index.end() ? int(index.size()) : int(it - index.begin());  // past the end: none
+        }
     }
     session_->requestMergeQuery(q);
     mergeQuery_ = q;
@@ -42,6 +51,7 @@ void GuiApp::requestMergingViews(const SessionSnapshot& s) {
         merges_ = s.merges;
         mergeOverlay_.merges = merges_.get();
         mergeOverlay_.normals = normals;
+        mergeOverlay_.only = only;
     } else {
         merges_.reset();
         mergeOverlay_.merges = nullptr;

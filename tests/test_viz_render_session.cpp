@@ -384,7 +384,9 @@ TEST(RenderSession, MergeQueryIsTheStoresOwnAnswer) {
                 within += glm::dot(d, d) < float(vm.radius()) * float(vm.radius());
             }
             EXPECT_EQ(m.found[k].size(), within) << k;
-            if (sample == 2 && k + 1 < q.at.size()) EXPECT_GE(m.found[k].size(), 1u) << k;  // at least itself
+            if (sample == 2 && k + 1 < q.at.size()) {  // at least itself
+                EXPECT_GE(m.found[k].size(), 1u) << k;
+            }
             total += m.found[k].size();
         }
         EXPECT_GT(total, 0u);

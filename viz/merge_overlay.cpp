@@ -149,6 +149,10 @@ std::vector<float> drawMergeDiscs(Canvas& canvas, const glm::mat4& vp, const Rec
     const MergeQueryResult& m = *o.merges;
     const float r = float(m.radius);
     for (size_t k = 0; k < m.query.at.size(); ++k) {
+        if (o.only >= 0 && int(k) != o.only) {
+            radii.push_back(0.f);
+            continue;
+        }
         const Vec3 c = m.query.at[k];
         const Vec3 n = k < o.normals.size() && glm::length(o.normals[k]) > 0.f ? glm::normalize(o.normals[k])
                                                                                : Vec3(0.f, 0.f, 1.f);
@@ -200,9 +204,12 @@ void drawMergeLegend(Canvas& c, const Rect& area, const LightVertexCloud* cloud,
         lines.push_back(colouring == LightVertexColouring::Depth ? "colour: depth" : "colour: hue of the throughput");
     }
     if (o.merges) {
-        size_t found = 0;
-        for (const auto& f : o.merges->found) found += f.size();
-        const size_t discs = o.merges->query.at.size();
+        size_t found = 0, discs = 0;
+        for (size_t k = 0; k < o.merges->found.size(); ++k)
+            if (o.only < 0 || int(k) == o.only) {
+                found += o.merges->found[k].size();
+                ++discs;
+            }
         lines.push_back("merge radius r = " + fmt("%.4g", o.merges->radius) + " of sample " +
                         std::to_string(o.merges->query.sample) + ": " + std::to_string(found) +
                         " of its light vertices within r of " + std::to_string(discs) +

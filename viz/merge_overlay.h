@@ -56,13 +56,14 @@ private:
 struct MergeOverlay {
     const MergeQueryResult* merges = nullptr;  // null: no discs
     std::vector<Vec3> normals;                 // the surface normal at each merge point (query.at's order)
+    int only = -1;                             // >= 0: only this merge point (index into query.at)
     LightVertexColouring colouring = LightVertexColouring::Depth;
     bool labels = true;
 };
 
 // The discs and the found vertices (2D overlay, on top of everything).
 // Returns the discs' projected radii in pixels (tests compare them with the
-// closed form), one per merge point (0 where it is behind the camera).
+// closed form), one per merge point (0 where it is behind the camera or not shown).
 std::vector<float> drawMergeDiscs(Canvas& canvas, const glm::mat4& viewProj, const Rect& area,
                                   const MergeOverlay& overlay);
 
