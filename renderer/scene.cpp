@@ -1,6 +1,7 @@
 #include "scene.h"
 #include <embree3/rtcore.h>
 #include <stdexcept>
+#include "sphere_intersect.h"
 
 namespace pl {
 
@@ -54,45 +55,8 @@ namespace {
 // Up to this many spheres are tested directly (Scene::Embree::directSpheres).
 constexpr size_t kDirectSpheres = 8;
 
-// Ray-sphere in double precision (robust for large spheres and origins inside).
-// The roots t0 <= t1 of a ray with a sphere, in double. A ray that starts ON the sphere (a
-// vertex on it, off by float rounding: within 4e-7 of the larger of |o| and r) meets it only
-// at the other root; the root near 0 is its own origin, which rounding can put up to
-// 4e-7 / cos away when the ray leaves at a grazing angle (it would be hit again).
-bool sphereRoots(const Sphere& s, const glm::dvec3& o, const glm::dvec3& d, double& t0, double& t1) {
-    const glm::dvec3 c(s.center), oc = o - c;
-    const double r = s.radius, a = glm::dot(d, d), b = glm::dot(oc, d), cc = glm::dot(oc, oc) - r * r;
-    const double m = std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z), r});
-    if (std::abs(std::sqrt(glm::dot(oc, oc)) - r) <= 4e-7 * m) {
-        t0 = t1 = -2.0 * b / a;  // the other root
-        return true;
-    }
-    double disc = b * b - a * cc;
-    if (disc < 0) return false;
-    double sq = std::sqrt(disc);
-    t0 = (-b - sq) / a;
-    t1 = (-b + sq) / a;
-    return true;
-}
-
-// The nearest root of the sphere in (tnear, tfar): shortens tfar to it.
-bool sphereNearest(const Sphere& s, const Vec3& org, const Vec3& dir, float tnear, float& tfar) {
-    glm::dvec3 o(org), d(dir);
-    double t0, t1;
-    if (!sphereRoots(s, o, d, t0, t1)) return false;
-    double t = t0 > tnear ? t0 : t1;
-    if (t <= tnear || t >= tfar) return false;
-    tfar = float(t);
-    return true;
-}
-
-// Does the sphere cut the segment (tnear, tfar)?
-bool sphereBlocks(const Sphere& s, const Vec3& org, const Vec3& dir, float tnear, float tfar) {
-    glm::dvec3 o(org), d(dir);
-    double t0, t1;
-    if (!sphereRoots(s, o, d, t0, t1)) return false;
-    return (t0 > tnear && t0 < tfar) || (t1 > tnear && t1 < tfar);
-}
+using sphere::blocks;
+using sphere::nearest;
 
 // Ray-sphere in double precision (robust for large spheres and origins inside).
 void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
@@ -102,7 +66,7 @@ void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
     RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
     RTCRay& ray = rh->ray;
     const Vec3 o(ray.org_x, ray.org_y, ray.org_z), d(ray.dir_x, ray.dir_y, ray.dir_z);
-    if (!sphereNearest(s, o, d, ray.tnear, ray.tfar)) return;
+    if (!nearest(s, o, d, ray.tnear, ray.tfar)) return;
     glm::dvec3 n = glm::normalize(glm::dvec3(o) + glm::dvec3(d) * double(ray.tfar) - glm::dvec3(s.center));
     rh->hit.Ng_x = float(n.x);
     rh->hit.Ng_y = float(n.y);
@@ -119,7 +83,7 @@ void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
     const Sphere& s = spheres[args->primID];
     RTCRay* ray = reinterpret_cast<RTCRay*>(args->ray);
     const Vec3 o(ray->org_x, ray->org_y, ray->org_z), d(ray->dir_x, ray->dir_y, ray->dir_z);
-    if (sphereBlocks(s, o, d, ray->tnear, ray->tfar)) ray->tfar = -INFINITY;
+    if (blocks(s, o, d, ray->tnear, ray->tfar)) ray->tfar = -INFINITY;
 }
 
 void sphereBounds(const RTCBoundsFunctionArguments* args) {
@@ -349,7 +313,7 @@ bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit&
     rtcIntersect1(embree_->scene, &ctx, &rh);
     if (embree_->directSpheres)
         for (size_t i = 0; i < spheres.size(); ++i)
-            if (sphereNearest(spheres[i], o, d, tMin, rh.ray.tfar)) {
+            if (nearest(spheres[i], o, d, tMin, rh.ray.tfar)) {
                 rh.hit.geomID = embree_->sphereGeomId;
                 rh.hit.primID = unsigned(i);
             }
@@ -394,7 +358,7 @@ bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit&
 bool Scene::occluded(const Vec3& o, const Vec3& d, float tMin, float tMax) const {
     if (embree_->directSpheres)
         for (const Sphere& s : spheres)
-            if (sphereBlocks(s, o, d, tMin, tMax)) return true;
+            if (blocks(s, o, d, tMin, tMax)) return true;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRay ray;
@@ -420,13 +384,13 @@ bool Scene::directSpheres() const { return embree_->directSpheres; }
 bool Scene::directSphereNearest(const Vec3& o, const Vec3& d, float tMin, float& tFar) const {
     bool hit = false;
     for (size_t i = 0; embree_->directSpheres && i < spheres.size(); ++i)
-        hit = sphereNearest(spheres[i], o, d, tMin, tFar) || hit;
+        hit = nearest(spheres[i], o, d, tMin, tFar) || hit;
     return hit;
 }
 
 bool Scene::directSphereBlocks(const Vec3& o, const Vec3& d, float tMin, float tMax) const {
     for (size_t i = 0; embree_->directSpheres && i < spheres.size(); ++i)
-        if (sphereBlocks(spheres[i], o, d, tMin, tMax)) return true;
+        if (blocks(spheres[i], o, d, tMin, tMax)) return true;
     return false;
 }
 
@@ -442,8 +406,11 @@ float Scene::surfaceTolerance(const Vec3& p) const {
 
 // A ray at angle theta to the surface meets it again up to surfaceTolerance / sin(theta) away:
 // beyond tMin = rayEpsilon when |cos(n, dir)| < surfaceTolerance / rayEpsilon (about 0.1).
+// (rayEpsilon and surfaceTolerance written out with one max |p_i|: the same floats.)
 bool Scene::grazing(const Vec3& p, const Vec3& n, const Vec3& dir) const {
-    return glm::dot(n, n) > 0.f && std::abs(glm::dot(n, dir)) * rayEpsilon(p) < surfaceTolerance(p);
+    if (!(glm::dot(n, n) > 0.f)) return false;
+    const float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
+    return std::abs(glm::dot(n, dir)) * (rayEpsilon_ + 4e-7f * m) < 0.1f * rayEpsilon_ + 4e-7f * m;
 }
 
 // Is `h` on p's own tangent plane: a surface parallel to p's, through p? Then it is p's
