@@ -75,34 +75,39 @@ class Sampler {
 public:
     Sampler(SamplerKind kind, uint64_t seed, uint64_t pixel, uint64_t sampleIndex, Stream stream)
         : counter_(seed, pixel, sampleIndex, stream),
-          key_(mix64(mix64(seed ^ 0x5851f42d4c957f2dULL) ^ pixel) ^ (uint64_t(stream) * 0xD6E8FEB86659FD93ULL)),
+          // The scrambling key: only the Sobol sampler uses it (no set-up cost for the independent one).
+          key_(kind == SamplerKind::Sobol
+                   ? mix64(mix64(seed ^ 0x5851f42d4c957f2dULL) ^ pixel) ^ (uint64_t(stream) * 0xD6E8FEB86659FD93ULL)
+                   : 0),
           index_(uint32_t(sampleIndex)),
           sobol_(kind == SamplerKind::Sobol) {}
 
     // A uniform float in [0, 1): one dimension.
-    float next() {
-        if (!sobol_) return counter_.next();
-        const uint32_t seed = nextSeed();
-        const uint32_t i = sobol::nestedUniformScramble(index_, seed);
-        return sobol::toUnit(sobol::nestedUniformScramble(sobol::sobolDimension0(i), hashCombine(seed, 1)));
-    }
+    // (The independent path is small enough to inline; the Sobol one is not.)
+    float next() { return sobol_ ? sobolNext() : counter_.next(); }
 
     // A uniform point in [0, 1)^2: one dimension too, stratified as a pair.
     Vec2 next2D() {
-        if (!sobol_) {
-            const float u = counter_.next();
-            return {u, counter_.next()};
-        }
-        const uint32_t seed = nextSeed();
-        const uint32_t i = sobol::nestedUniformScramble(index_, seed);
-        return {sobol::toUnit(sobol::nestedUniformScramble(sobol::sobolDimension0(i), hashCombine(seed, 1))),
-                sobol::toUnit(sobol::nestedUniformScramble(sobol::sobolDimension1(i), hashCombine(seed, 2)))};
+        if (sobol_) return sobolNext2D();
+        const float u = counter_.next();
+        return {u, counter_.next()};
     }
 
     // How many requests were made so far.
     uint32_t dimension() const { return sobol_ ? dimension_ : counter_.dimension(); }
 
 private:
+    [[gnu::noinline]] float sobolNext() {
+        const uint32_t seed = nextSeed();
+        const uint32_t i = sobol::nestedUniformScramble(index_, seed);
+        return sobol::toUnit(sobol::nestedUniformScramble(sobol::sobolDimension0(i), hashCombine(seed, 1)));
+    }
+    [[gnu::noinline]] Vec2 sobolNext2D() {
+        const uint32_t seed = nextSeed();
+        const uint32_t i = sobol::nestedUniformScramble(index_, seed);
+        return {sobol::toUnit(sobol::nestedUniformScramble(sobol::sobolDimension0(i), hashCombine(seed, 1))),
+                sobol::toUnit(sobol::nestedUniformScramble(sobol::sobolDimension1(i), hashCombine(seed, 2)))};
+    }
     uint32_t nextSeed() { return uint32_t(mix64(key_ + 0x9e3779b97f4a7c15ULL * (++dimension_))); }
     static uint32_t hashCombine(uint32_t seed, uint32_t v) {
         return seed ^ (v + 0x9e3779b9u + (seed << 6) + (seed >> 2));
