@@ -55,6 +55,7 @@ struct Options {
     // own first iterations (correlated errors), so the default reference is its pt.
     std::string referenceAlgorithm = "pt";
     bool vcm = false;
+    std::string sampler = "independent";  // PathLab's, in equal-time mode
 };
 
 std::string cell(const RunStats& s, const char* fmt, int runs) {
@@ -102,6 +103,8 @@ void pathlabRow(const Options& o, const Row& row, const std::string& scene, Samp
     s.v[k + " stream rays/s"].push_back(r.streamRaysPerSecond * 1e-6);
     s.v[k + " fraction"].push_back(r.raysPerSecond / r.bareRaysPerSecond);
     s.v[k + " stream fraction"].push_back(r.raysPerSecond / r.streamRaysPerSecond);
+    s.v[k + " random rays/s"].push_back(r.randomRaysPerSecond * 1e-6);
+    s.v[k + " random fraction"].push_back(r.raysPerSecond / r.randomRaysPerSecond);
 }
 
 // One run: PathLab's rows, each SmallVCM algorithm right after the first row comparing with it.
@@ -183,20 +186,27 @@ void printRays(const Options& o, const Samples& s) {
         "closest-hit and occlusion rays as the render counted, replayed from the rays of %d recorded "
         "samples (no random numbers, no shading in the loop), oneTBB on the same threads:\n",
         1 << 16);
-    std::printf("%-18s %-12s %-10s %-20s %-20s %-16s %-20s %-16s\n", "scene", "config", "shadow %", "PathLab M rays/s",
-                "bare 1-ray M rays/s", "fraction", "bare 1M M rays/s", "fraction");
+    std::printf(
+        "and against random incoherent rays on the same geometry, the same counts (closest-hit: origins "
+        "uniform on the surfaces, uniform directions; occlusion: segments between two such points), the "
+        "random numbers generated in the loop, one ray per call (bench/random_ray_loop.h):\n");
+    std::printf("%-18s %-12s %-10s %-20s %-20s %-16s %-20s %-16s %-20s %-16s\n", "scene", "config", "shadow %",
+                "PathLab M rays/s", "bare 1-ray M rays/s", "fraction", "bare 1M M rays/s", "fraction",
+                "random M rays/s", "fraction");
     std::vector<std::pair<std::string, const Row*>> list = {{o.scene, &kRows[0]},
                                                             {o.scene, &kRows[4]}};  // bpt --rr, pt --rr
     for (const std::string& sc : o.rayScenes) list.push_back({sc, &kRows[0]});
     for (auto& [scene, row] : list) {
         const std::string k = scene + "|" + row->config.name;
         if (!s.has(k + " fraction")) continue;
-        std::printf("%-18s %-12s %-10s %-20s %-20s %-16s %-20s %-16s\n", scene.c_str(), row->config.name.c_str(),
-                    cell(s(k + " shadow fraction"), "%.0f", 1).c_str(), cell(s(k + " rays/s"), "%.2f", o.runs).c_str(),
-                    cell(s(k + " bare rays/s"), "%.2f", o.runs).c_str(),
+        std::printf("%-18s %-12s %-10s %-20s %-20s %-16s %-20s %-16s %-20s %-16s\n", scene.c_str(),
+                    row->config.name.c_str(), cell(s(k + " shadow fraction"), "%.0f", 1).c_str(),
+                    cell(s(k + " rays/s"), "%.2f", o.runs).c_str(), cell(s(k + " bare rays/s"), "%.2f", o.runs).c_str(),
                     cell(s(k + " fraction"), "%.2f", o.runs).c_str(),
                     cell(s(k + " stream rays/s"), "%.2f", o.runs).c_str(),
-                    cell(s(k + " stream fraction"), "%.2f", o.runs).c_str());
+                    cell(s(k + " stream fraction"), "%.2f", o.runs).c_str(),
+                    cell(s(k + " random rays/s"), "%.2f", o.runs).c_str(),
+                    cell(s(k + " random fraction"), "%.2f", o.runs).c_str());
     }
 }
 
@@ -213,19 +223,20 @@ void runEqualTime(const Options& o, const Image& reference) {
     EqualTimeResult last;
     for (int i = 0; i < o.runs; ++i) {
         last = equalTime(o.smallvcm, o.equalTime, int(sysconf(_SC_NPROCESSORS_ONLN)), reference, o.workDir, o.threads,
-                         o.imageDir);
+                         o.imageDir, o.sampler == "sobol" ? SamplerKind::Sobol : SamplerKind::Independent);
         ours.push_back(last.relMsePathLab);
         theirs.push_back(last.relMseSmallVcm);
         ratio.push_back(last.relMsePathLab / last.relMseSmallVcm);
         tOurs.push_back(last.pathlabSeconds);
         tTheirs.push_back(last.smallvcmSeconds);
     }
-    std::printf("\nequal time (reference: %s): SmallVCM bpt %s s wall, PathLab bpt --rr (power) %s s\n",
+    std::printf("\nequal time (reference: %s): SmallVCM bpt %s s wall, PathLab bpt --rr (power, %s sampler) %s s\n",
                 o.reference.empty() ? ("SmallVCM " + o.referenceAlgorithm + ", " +
                                        std::to_string(o.referenceIterations) + " iterations")
                                           .c_str()
                                     : o.reference.c_str(),
-                cell(runStats(tTheirs), "%.1f", o.runs).c_str(), cell(runStats(tOurs), "%.1f", o.runs).c_str());
+                cell(runStats(tTheirs), "%.1f", o.runs).c_str(), o.sampler.c_str(),
+                cell(runStats(tOurs), "%.1f", o.runs).c_str());
     std::printf("relMSE: PathLab %s, SmallVCM %s, PathLab / SmallVCM %s\n",
                 cell(runStats(ours), "%.4f", o.runs).c_str(), cell(runStats(theirs), "%.4f", o.runs).c_str(),
                 cell(runStats(ratio), "%.2fx", o.runs).c_str());
@@ -279,6 +290,9 @@ int main(int argc, char** argv) {
         "--equal-time", o.equalTime,
         "instead of the throughput table: the relMSE of both BPTs after this many seconds (needs --smallvcm)");
     cli.add_option("--images", o.imageDir, "equal time: write both images and the reference as PNG here");
+    cli.add_option("--sampler", o.sampler, "equal time: PathLab's sampler (SmallVCM's is independent)")
+        ->check(CLI::IsMember({"independent", "sobol"}))
+        ->capture_default_str();
     cli.add_option("--reference", o.reference, "reference image (.exr, .pfm, .hdr); default: SmallVCM renders one");
     cli.add_option("--reference-iterations", o.referenceIterations, "iterations of SmallVCM's reference")
         ->capture_default_str();

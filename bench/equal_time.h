@@ -4,6 +4,7 @@
 #pragma once
 #include <string>
 #include "renderer/image.h"
+#include "renderer/sampler.h"
 
 namespace pl::bench {
 
@@ -20,8 +21,10 @@ struct EqualTimeResult {
 // renders whole iterations until its wall time is closest to SmallVCM's
 // measured wall time. `workDir` receives SmallVCM's image; `imageDir` (if not
 // empty) PNGs of both images and the reference.
+// `sampler`: PathLab's random numbers (SmallVCM's are always independent).
 EqualTimeResult equalTime(const std::string& smallvcm, double seconds, int cpus, const Image& reference,
-                          const std::string& workDir, int threads, const std::string& imageDir = "");
+                          const std::string& workDir, int threads, const std::string& imageDir = "",
+                          SamplerKind sampler = SamplerKind::Independent);
 
 double meanValue(const Image& img);
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <stdexcept>
 #include "bare_ray_loop.h"
+#include "random_ray_loop.h"
 #include "renderer/progressive_renderer.h"
 #include "scenes/scene_library.h"
 
@@ -22,6 +23,8 @@ void timeBareLoop(const Scene& scene, const RenderSettings& settings, int thread
     run.bareShadow = one.shadow;
     run.bareRaysPerSecond = one.raysPerSecond();
     run.streamRaysPerSecond = streams.raysPerSecond();
+    const BareLoopResult random = traceRandomLoop(scene, closest, run.shadowRays, threads, 11);
+    run.randomRaysPerSecond = random.raysPerSecond();
 }
 
 PathLabRun renderInChild(const PathLabConfig& c, const std::string& sceneName, int spp, int threads) {

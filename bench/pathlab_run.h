@@ -25,6 +25,8 @@ struct PathLabRun {
     // The bare loop over the same counts (0 without it): one ray per call, and 1M streams.
     uint64_t bareClosest = 0, bareShadow = 0;
     double bareRaysPerSecond = 0, streamRaysPerSecond = 0;
+    // Random incoherent rays on the same geometry, the same counts (bench/random_ray_loop.h).
+    double randomRaysPerSecond = 0;
 };
 
 // Scene `scene` at 512x512, max length 10: one warm-up iteration, then `spp`

@@ -26,4 +26,5 @@ expect 2 "\-\-runs = abc" -- --runs abc
 expect 2 "\-\-spp 0" -- --spp 0
 expect 2 "give --smallvcm PATH" -- --equal-time 5
 expect 2 "missing.exr" -- --smallvcm /bin/true --equal-time 1 --reference "$tmp/missing.exr"
+expect 2 "\-\-sampler: halton not in" -- --sampler halton
 exit $fail
