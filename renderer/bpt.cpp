@@ -18,8 +18,13 @@ BidirectionalIntegrator::BidirectionalIntegrator(const Scene& scene, const Rende
                     double(scene.camera.width()) * scene.camera.height()) {
     // The recursive weights know three technique sets: all of BPT, PT's and LT's.
     const bool userAll = TechniqueMask::parse(settings.techniques, settings.maxLength).isAll();
-    recursive_ = userAll && !settings.explicitMis && !usesMerging(settings.algorithm);
+    // Vertex merging: VCM's connections too (their weights include the merges);
+    // BPM's and PPM's connections are indicators (mis_vcm.h), explicit.
+    const bool mergingIndicators = usesMerging(settings.algorithm) && settings.algorithm != Algorithm::VCM;
+    recursive_ = userAll && !settings.explicitMis && !mergingIndicators;
     if (usesMerging(settings.algorithm)) plan_.addMergeCells();
+    for (int s = 2; s <= settings.maxLength + 1; ++s)
+        lensHitsPossible_ = lensHitsPossible_ || (!camera_.isPinhole() && plan_.active(s, 0));
     classifier_ = PathClassifier(scene.materials);
     hasPathFilter_ = !settings.paths.empty();
     if (hasPathFilter_) pathFilter_ = PathExpression::parse(settings.paths);  // throws std::invalid_argument
@@ -38,10 +43,21 @@ void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, Contr
     Sampler lightRng(settings_.sampler, settings_.seed, pixel, sampleIndex, Stream::Light);
     Sampler eyeRng(settings_.sampler, settings_.seed, pixel, sampleIndex, Stream::Eye);
     Sampler connRng(settings_.sampler, settings_.seed, pixel, sampleIndex, Stream::Connect);
-    Context ctx{px, py, sc, sink, observer, !recursive_ || observer != nullptr};
+    Context ctx{px,
+                py,
+                sc,
+                sink,
+                observer,
+                !recursive_ || observer != nullptr,
+                merging_ ? merging_->recursiveMis() : recursiveMis_};
 
-    walkFromLight(lightRng, ctx);  // y0 .. y_{nL-1}, and t = 0 where it enters the lens
-    walkFromEye(eyeRng, ctx);      // z0 .. z_{nE-1}, and s = 0 where it finds a light
+    // With merging the pixel's light subpath is the stored one (the same random
+    // numbers), unless t = 0 needs its segments: then it is walked again.
+    if (merging_ && !lensHitsPossible_)
+        merging_->lightSubpath(pixel, plan_.maxLightVertices(), sc.light, sc.lightPDirect0);
+    else
+        walkFromLight(lightRng, ctx);  // y0 .. y_{nL-1}, and t = 0 where it enters the lens
+    walkFromEye(eyeRng, ctx);          // z0 .. z_{nE-1}, and s = 0 where it finds a light
     const int K = plan_.maxLength(), nL = int(sc.light.size()), nE = int(sc.eye.size());
     for (int t = 2; t <= nE; ++t) {
         const PathVertex& z = sc.eye[size_t(t - 1)];
@@ -69,7 +85,7 @@ public:
         // y0's density under light sampling from y1 (s = 1 would have sampled it so).
         ctx_.sc.lightPDirect0 = double(pick_) * directPdfA(light_, y0.p, y1.p);
         const float g = light_.isFinite() ? toArea(1.f, y1.p, y0) : 1.f;
-        bpt_.recursiveMis_.startAtLight(y1, y0, ctx_.sc.lightPDirect0, g, light_.isDelta());
+        ctx_.mis.startAtLight(y1, y0, ctx_.sc.lightPDirect0, g, light_.isDelta());
     }
     void segment(int i, const WalkRay& ray, const Hit* hit, const PathVertex&) override {
         // The segment from y_{i-1} may enter the lens: technique (i + 1, 0), k = i.
@@ -97,7 +113,7 @@ void BidirectionalIntegrator::walkFromLight(Sampler& rng, Context& ctx) const {
     const float pick = start.pick;
     const WalkSettings ws{TransportMode::Importance, nL, light.isDelta(), settings_.russianRoulette};
     LightWalk events(*this, ctx, light, pick);
-    ctx.sc.rays += randomWalk(scene_, recursiveMis_, ws, rng, ray, y, events);
+    ctx.sc.rays += randomWalk(scene_, ctx.mis, ws, rng, ray, y, events);
 }
 
 // ---------------------------------------------------------------------------
@@ -106,7 +122,7 @@ class BidirectionalIntegrator::EyeWalk final : public WalkEvents {
 public:
     EyeWalk(const BidirectionalIntegrator& bpt, Context& ctx) : bpt_(bpt), ctx_(ctx) {}
     void startRecursion(PathVertex& z1, const PathVertex& z0, const WalkRay& ray) override {
-        bpt_.recursiveMis_.extend(z1, z0, toArea(1.f, z1.p, z0), ray.revW, bpt_.lightPaths());
+        ctx_.mis.extend(z1, z0, toArea(1.f, z1.p, z0), ray.revW, bpt_.lightPaths());
     }
     void segment(int i, const WalkRay& ray, const Hit* hit, const PathVertex&) override {
         // The ray from z_{i-1} left the scene: the environment is technique (0, i + 1).
@@ -152,7 +168,7 @@ void BidirectionalIntegrator::walkFromEye(Sampler& rng, Context& ctx) const {
     ray.cosOut = cr.cosAtCamera;
     const WalkSettings ws{TransportMode::Radiance, nE, camera_.isPinhole(), settings_.russianRoulette};
     EyeWalk events(*this, ctx);
-    ctx.sc.rays += randomWalk(scene_, recursiveMis_, ws, rng, ray, z, events);
+    ctx.sc.rays += randomWalk(scene_, ctx.mis, ws, rng, ray, z, events);
 }
 
 // ---------------------------------------------------------------------------

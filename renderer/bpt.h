@@ -105,6 +105,7 @@ private:
     MisConfig mis_;
     RecursiveMis recursiveMis_;
     bool recursive_ = true;
+    bool lensHitsPossible_ = false;  // some (s, 0) technique is active (a thin lens)
     PathClassifier classifier_;
     PathExpression pathFilter_;
     bool hasPathFilter_ = false;

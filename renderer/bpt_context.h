@@ -11,7 +11,8 @@ struct BidirectionalIntegrator::Context {
     Scratch& sc;
     ContributionSink& sink;
     SampleObserver* observer;
-    bool needDensities;  // the explicit weights are used, or an observer shows the densities
+    bool needDensities;       // the explicit weights are used, or an observer shows the densities
+    const RecursiveMis& mis;  // BPT's, or vertex merging's with this iteration's eta
 };
 
 // A technique's densities use the scratch's vectors while it runs (they keep

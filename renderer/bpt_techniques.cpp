@@ -41,7 +41,7 @@ void BidirectionalIntegrator::weighEyeHit(TechniqueSample& c, const PathVertex& 
         c.factor(FactorKind::Le, q.radiance);
         c.factor(FactorKind::EyeThroughput, z.beta);
     }
-    if (k >= 2) c.wRecursive = recursiveMis_.eyeHitsLight(pDirect, pEmit, z);
+    if (k >= 2) c.wRecursive = ctx.mis.eyeHitsLight(pDirect, pEmit, z);
     if (ctx.needDensities || k < 2) {
         fillEyeHitDensities(c.densities, k, double(pick) * q.emissionPosPdf, pL1, pDirect, ctx);
         c.haveDensities = true;
@@ -64,7 +64,7 @@ void BidirectionalIntegrator::eyeHitsEnvironment(int t, const WalkRay& ray, Cont
     z.n = z.ns = -ray.dir;
     z.p = ray.origin + ray.dir * (2.f * scene_.bounds().radius + glm::length(ray.origin - scene_.bounds().center));
     z.pdfFwd = ray.pdfW;
-    recursiveMis_.extend(z, prev, ray.cosOut, ray.revW, t == 2 ? lightPaths() : 1.0);
+    ctx.mis.extend(z, prev, ray.cosOut, ray.revW, t == 2 ? lightPaths() : 1.0);
     z.beta = ray.beta;
     const Light& L = scene_.lights[size_t(env)];
     RadianceQuery q = radiance(L, scene_.bounds(), z.p, ray.dir, ray.origin);
@@ -108,8 +108,8 @@ void BidirectionalIntegrator::lightHitsLens(int s, const WalkRay& ray, float tMa
     }
     const float g = prev.infinite ? 1.f : toArea(1.f, z.p, prev);
     if (k >= 2) {  // the lens vertex continues the light subpath's recursion
-        recursiveMis_.extend(z, prev, g, ray.revW, 1.0);
-        c.wRecursive = recursiveMis_.lightHitsLens(camera_.lensPdfA(), camera_.pdfDirW(cosLens), z);
+        ctx.mis.extend(z, prev, g, ray.revW, 1.0);
+        c.wRecursive = ctx.mis.lightHitsLens(camera_.lensPdfA(), camera_.pdfDirW(cosLens), z);
     }
     if (ctx.needDensities || k < 2) {
         PathDensities& d = c.densities;
@@ -162,7 +162,7 @@ void BidirectionalIntegrator::nextEventEstimation(Sampler& rng, int t, Context& 
     const double pEmit0 = double(pick) * is.emissionPosPdf;
     const double pL1 = double(is.emissionPdfW / is.emissionPosPdf) * std::abs(glm::dot(z.n, is.dirToLight)) / dist2;
     const double revZ = double(ez.pdfRev) * cz;
-    c.wRecursive = recursiveMis_.lightSample(pE0, pDirect0, pEmit0, pL1, revZ, z);
+    c.wRecursive = ctx.mis.lightSample(pE0, pDirect0, pEmit0, pL1, revZ, z);
     if (finiteL)
         c.visible = scene_.visible(z.p, z.n, is.position, L.isDelta() ? Vec3(0.f) : is.normal);
     else
@@ -221,7 +221,7 @@ void BidirectionalIntegrator::connectVertices(int s, int t, Context& ctx) const 
     const double pEy = double(ez.pdfFwd) * cz * std::abs(glm::dot(y.n, dir)) / dist2;  // y from the eye side
     const double pLz = double(ey.pdfFwd) * cy * std::abs(glm::dot(z.n, dir)) / dist2;  // z from the light side
     const double revY = double(ey.pdfRev) * cy, revZ = double(ez.pdfRev) * cz;
-    c.wRecursive = recursiveMis_.connection(pEy, revY, y, pLz, revZ, z);
+    c.wRecursive = ctx.mis.connection(pEy, revY, y, pLz, revZ, z);
     c.visible = scene_.visible(z.p, z.n, y.p, y.n);
     ++ctx.sc.rays;
     ++ctx.sc.shadowRays;
@@ -304,7 +304,7 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
         pEy = double(pdfDirW) * cosY / dist2;
         pLz = lens ? double(ey.pdfFwd) * cy * cosCam / dist2 : 0.0;
         revY = double(ey.pdfRev) * cy;
-        c.wRecursive = recursiveMis_.cameraSplat(pEy, revY, y, pLz, camera_.lensPdfA(), lens);
+        c.wRecursive = ctx.mis.cameraSplat(pEy, revY, y, pLz, camera_.lensPdfA(), lens);
         c.fsLight = ey.f;
         c.G = ey.cosGen * cosCam / dist2;
     }

@@ -21,16 +21,16 @@ struct LightSubpath {
 
 class LightSubpathTracer {
 public:
-    // Subpaths of at most maxVertices vertices; N_L = lightPaths for the walk's MIS bookkeeping.
-    LightSubpathTracer(const Scene& scene, const RenderSettings& settings, int maxVertices, double lightPaths);
-    // Traces the subpath of sample `sampleIndex` of `pixel` (y * width + x); returns the rays traced.
-    uint64_t trace(uint64_t pixel, uint64_t sampleIndex, LightSubpath& out) const;
+    // Subpaths of at most maxVertices vertices.
+    LightSubpathTracer(const Scene& scene, const RenderSettings& settings, int maxVertices);
+    // Traces the subpath of sample `sampleIndex` of `pixel` (y * width + x),
+    // its recursive MIS quantities by `mis`; returns the rays traced.
+    uint64_t trace(uint64_t pixel, uint64_t sampleIndex, const RecursiveMis& mis, LightSubpath& out) const;
 
 private:
     const Scene& scene_;
     RenderSettings settings_;
     int maxVertices_;
-    RecursiveMis mis_;
 };
 
 }  // namespace pl

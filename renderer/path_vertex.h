@@ -17,7 +17,8 @@ struct PathVertex {
     float pdfRev = 0.f;  // area density if sampled from the other end (set once the next-next vertex exists)
     double dVCM = 0.0;   // recursive MIS quantities (Georgiev 2012), Mis() applied
     double dVC = 0.0;
-    int light = -1;  // light index (light vertices; surface vertices that emit)
+    double dVM = 0.0;  // with vertex merging (mis_recursive.h)
+    int light = -1;    // light index (light vertices; surface vertices that emit)
     int material = -1;
     Vec2 uv{0.f};
     VertexKind kind = VertexKind::Surface;

@@ -23,11 +23,20 @@ VertexMerging::VertexMerging(const Scene& scene, const RenderSettings& settings,
       plan_(plan),
       lightPaths_(lightPaths),
       // Merges need s <= K light vertices (t >= 2 eye vertices, k = s + t - 2 <= K).
-      tracer_(scene, settings, settings.maxLength, lightPaths),
+      tracer_(scene, settings, settings.maxLength),
       weights_(MisConfig{settings.heuristic}, settings.algorithm, plan),
-      schedule_(mergeRadius(settings, scene.bounds())) {}
+      recursiveMis_(MisConfig{settings.heuristic}, TechniqueSet{}, lightPaths),
+      schedule_(mergeRadius(settings, scene.bounds())) {
+    recursive_ = TechniqueMask::parse(settings.techniques, settings.maxLength).isAll() && !settings.explicitMis;
+}
 
 uint64_t VertexMerging::prepare(uint64_t sampleIndex, tbb::task_arena& arena) {
+    // r_i for iteration i = sampleIndex + 1; eta = pi r^2 N_L (Georgiev et al. 2012, eq. 15).
+    radius_ = schedule_.at(sampleIndex + 1);
+    weights_.setEta(kPi * radius_ * radius_ * lightPaths_);
+    const bool vm = settings_.algorithm != Algorithm::PPM;  // PPM's weights are indicators
+    recursiveMis_.setMerging(
+        {vm ? recursiveMis_.mis(weights_.eta()) : 0.0, settings_.algorithm == Algorithm::VCM, wrongDvm_});
     const int w = scene_.camera.width(), h = scene_.camera.height();
     const int tiles = (h + kRowsPerTile - 1) / kRowsPerTile;
     chunks_.resize(size_t(tiles));
@@ -40,17 +49,14 @@ uint64_t VertexMerging::prepare(uint64_t sampleIndex, tbb::task_arena& arena) {
             chunk.clear();
             for (int y = tile * kRowsPerTile; y < std::min(h, (tile + 1) * kRowsPerTile); ++y)
                 for (int x = 0; x < w; ++x) {
-                    rays.local() += tracer_.trace(uint64_t(y) * w + x, sampleIndex, sp);
-                    if (!sp.y.empty()) chunk.add(sp, settings_.russianRoulette);
+                    rays.local() += tracer_.trace(uint64_t(y) * w + x, sampleIndex, recursiveMis_, sp);
+                    chunk.add(sp, settings_.russianRoulette);  // one subpath per pixel, maybe empty
                 }
         });
     });
     uint64_t traced = 0;
     for (uint64_t r : rays) traced += r;
-    store_.build(chunks_);
-    // r_i for iteration i = sampleIndex + 1; eta = pi r^2 N_L (Georgiev et al. 2012, eq. 15).
-    radius_ = schedule_.at(sampleIndex + 1);
-    weights_.setEta(kPi * radius_ * radius_ * lightPaths_);
+    arena.execute([&] { store_.build(chunks_); });
     return traced;
 }
 
@@ -86,10 +92,54 @@ void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, 
         c.y = py;
         c.unweighted = z.beta * ez.f * y.beta * norm;
         if (isBlack(c.unweighted)) continue;
-        fillMergeDensities(d, i, eye, t, ez);
-        c.weight = float(weights_.merge(d, s - 1));
+        c.weight = float(recursive_ ? mergeWeightRecursive(z, ez, i) : explicitWeight(d, i, eye, t, ez));
         c.weighted = c.unweighted * c.weight;
         sink.add(c);
+    }
+}
+
+// [G12] eqs. 38, 39: revY, z's BSDF towards y's previous vertex (z's
+// Russian roulette), revZ, towards z's previous vertex (y's); PPM: 1.
+double VertexMerging::mergeWeightRecursive(const PathVertex& z, const BsdfEval& ez, uint32_t lightVertex) const {
+    const StoredLightVertex& y = store_.vertex(lightVertex);
+    if (settings_.algorithm == Algorithm::PPM) return 1.0;
+    const float cz = settings_.russianRoulette ? z.bsdf.continuationProb() : 1.f;
+    return recursiveMis_.merge(double(ez.pdfFwd) * cz, y.dVCM, y.dVM, double(ez.pdfRev) * y.continuation, z);
+}
+
+double VertexMerging::explicitWeight(PathDensities& d, uint32_t lightVertex, const std::vector<PathVertex>& eye, int t,
+                                     const BsdfEval& ez) const {
+    fillMergeDensities(d, lightVertex, eye, t, ez);
+    return weights_.merge(d, int(store_.vertex(lightVertex).depth));
+}
+
+void VertexMerging::lightSubpath(uint64_t pixel, int maxVertices, std::vector<PathVertex>& y, double& pDirect0) const {
+    const StoredLightPath& path = store_.path(uint32_t(pixel));
+    y.clear();
+    y.reserve(size_t(maxVertices) + 1);
+    pDirect0 = path.pDirect0;
+    for (uint32_t i = 0; i < path.count && int(i) < maxVertices; ++i) {
+        const StoredLightVertex& v = store_.vertex(path.first + i);
+        PathVertex& q = y.emplace_back();
+        q.p = v.p;
+        q.n = v.n;
+        q.ns = v.ns;
+        q.beta = v.beta;
+        q.pdfFwd = v.pdfFwd;
+        q.pdfRev = v.pdfRev;
+        q.dVCM = v.dVCM;
+        q.dVC = v.dVC;
+        q.dVM = v.dVM;
+        q.light = v.light;
+        q.material = v.material;
+        q.uv = v.uv;
+        q.kind = v.kind;
+        q.infinite = v.infinite;
+        if (v.kind != VertexKind::Surface) continue;
+        // As the walk built it (random_walk.cpp): the photon's incoming direction is the fixed one.
+        const Material& mat = scene_.materials[size_t(v.material)];
+        q.bsdf.init(mat, scene_.diffuseAlbedo(mat, v.uv), v.n, v.ns, v.wi, TransportMode::Importance);
+        q.delta = q.bsdf.isDelta();
     }
 }
 

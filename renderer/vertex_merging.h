@@ -14,6 +14,7 @@
 #include "light_subpath.h"
 #include "light_vertex_store.h"
 #include "merge_radius.h"
+#include "mis_recursive.h"
 #include "mis_vcm.h"
 #include "scene.h"
 
@@ -31,8 +32,19 @@ public:
     uint64_t prepare(uint64_t sampleIndex, tbb::task_arena& arena);
     // The merges at the eye subpath z0 .. z_{nE-1} of pixel (px, py).
     void merge(int px, int py, const std::vector<PathVertex>& eye, ContributionSink& sink) const;
+    // The stored light subpath of `pixel` (y * width + x), y0 .. y_{n-1} with
+    // n <= maxVertices, as the walk traced it (the BSDFs rebuilt), for the
+    // connections; pDirect0: y0's density under light sampling from y1.
+    void lightSubpath(uint64_t pixel, int maxVertices, std::vector<PathVertex>& y, double& pDirect0) const;
 
     const VcmWeights& weights() const { return weights_; }
+    // The recursive MIS quantities of this iteration (eta = pi r^2 N_L), for
+    // the light subpaths stored here and for the eye subpaths.
+    const RecursiveMis& recursiveMis() const { return recursiveMis_; }
+    // The merges' weights: recursive (all techniques on, no --explicit-mis) or explicit.
+    bool usesRecursiveMis() const { return recursive_; }
+    // For tests: the recursion with dVM not divided by eta (deliberately wrong).
+    void setWrongDvmWithoutEta(bool on) { wrongDvm_ = on; }
     const MergeRadius& schedule() const { return schedule_; }
     double radius() const { return radius_; }  // of the prepared iteration
     const LightVertexStore& store() const { return store_; }
@@ -43,7 +55,14 @@ public:
     void fillMergeDensities(PathDensities& d, uint32_t lightVertex, const std::vector<PathVertex>& eye, int t,
                             const BsdfEval& ez) const;
 
+    // The recursive weight of the merge of stored light vertex `lightVertex`
+    // at eye vertex z (ez: z's BSDF towards the light vertex's incoming
+    // direction), as the merges use it when usesRecursiveMis().
+    double mergeWeightRecursive(const PathVertex& z, const BsdfEval& ez, uint32_t lightVertex) const;
+
 private:
+    double explicitWeight(PathDensities& d, uint32_t lightVertex, const std::vector<PathVertex>& eye, int t,
+                          const BsdfEval& ez) const;
     void mergeAt(int px, int py, const std::vector<PathVertex>& eye, int t, const std::vector<uint32_t>& found,
                  PathDensities& d, ContributionSink& sink) const;
 
@@ -53,6 +72,9 @@ private:
     double lightPaths_;
     LightSubpathTracer tracer_;
     VcmWeights weights_;
+    RecursiveMis recursiveMis_;
+    bool recursive_ = false;
+    bool wrongDvm_ = false;
     MergeRadius schedule_;
     double radius_ = 0.0;
     LightVertexStore store_;
