@@ -71,7 +71,7 @@ void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, Contr
         const Vec2 u = connRng.next2D();  // drawn even when y_{s-1} cannot connect
         splatToCamera(s, u.x, u.y, ctx);
     }
-    if (merging_) merging_->merge(px, py, sc.eye, sink);
+    if (merging_) merging_->merge(px, py, sc.eye, sink, sc.mergeFound, sc.spareDensities);
     if (observer) observer->subpaths(sc.light, sc.eye);
 }
 

@@ -44,6 +44,7 @@ public:
         uint64_t rays = 0;                   // every ray: the walks' closest hits and the connections' visibility
         uint64_t shadowRays = 0;             // of those, the connections' visibility rays
         PathDensities spareDensities;        // storage a technique's densities borrow (no allocation per sample)
+        std::vector<uint32_t> mergeFound;    // the light vertices a merge query found
     };
 
     BidirectionalIntegrator(const Scene& scene, const RenderSettings& settings);

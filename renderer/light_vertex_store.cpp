@@ -162,9 +162,19 @@ void LightVertexStore::buildParts(const std::vector<Vec3>& p) {
         parts_[size_t(k)] = std::move(part);
     });
     mergeable_.swap(mergeable);
+    records_.resize(n);
+    tbb::parallel_for(uint32_t(0), n, [&](uint32_t i) {
+        const StoredLightVertex& v = vertices_[mergeable_[i]];
+        records_[i] = {v.wi, v.beta, v.continuation, mergeable_[i], v.dVCM, v.dVM, v.depth};
+    });
 }
 
 void LightVertexStore::query(const Vec3& p, float r, std::vector<uint32_t>& out) const {
+    queryRecords(p, r, out);
+    for (uint32_t& i : out) i = mergeable_[i];
+}
+
+void LightVertexStore::queryRecords(const Vec3& p, float r, std::vector<uint32_t>& out) const {
     out.clear();
     const float q[3] = {p.x, p.y, p.z};
     for (const std::unique_ptr<Part>& part : parts_) {
@@ -174,14 +184,14 @@ void LightVertexStore::query(const Vec3& p, float r, std::vector<uint32_t>& out)
         Collect collect{r * r, out, part->begin};
         part->index.findNeighbors(collect, q, nanoflann::SearchParams(32, 0.f, false));
     }
-    for (uint32_t& i : out) i = mergeable_[i];
 }
 
 size_t LightVertexStore::bytes() const {
     // The trees hold one index per point and about two nodes per leaf of 16.
     const size_t tree = mergeable_.size() * sizeof(uint32_t) + mergeable_.size() / 8 * 64;
     return vertices_.capacity() * sizeof(StoredLightVertex) + paths_.capacity() * sizeof(StoredLightPath) +
-           mergeable_.capacity() * sizeof(uint32_t) + points_.capacity() * sizeof(Vec3) + tree;
+           mergeable_.capacity() * sizeof(uint32_t) + points_.capacity() * sizeof(Vec3) +
+           records_.capacity() * sizeof(MergeRecord) + tree;
 }
 
 }  // namespace pl

@@ -36,6 +36,17 @@ struct StoredLightVertex {
     bool infinite = false;
 };
 
+// What a merge reads of a mergeable vertex, in the trees' order (queries
+// read neighbouring records).
+struct MergeRecord {
+    Vec3 wi{0.f};
+    Rgb beta{0.f};
+    float continuation = 1.f;
+    uint32_t vertex = 0;  // index into the store's vertices
+    double dVCM = 0.0, dVM = 0.0;
+    uint16_t depth = 0;
+};
+
 struct StoredLightPath {
     uint32_t first = 0;  // index of y0
     uint32_t count = 0;
@@ -72,6 +83,9 @@ public:
 
     // The mergeable vertices within distance r of p, into `out` (in the tree's order).
     void query(const Vec3& p, float r, std::vector<uint32_t>& out) const;
+    // The same as indices of merge records (mergeRecord(i).vertex: the vertex).
+    void queryRecords(const Vec3& p, float r, std::vector<uint32_t>& out) const;
+    const MergeRecord& mergeRecord(uint32_t i) const { return records_[i]; }
 
 private:
     struct Part;
@@ -79,8 +93,9 @@ private:
 
     std::vector<StoredLightVertex> vertices_;
     std::vector<StoredLightPath> paths_;
-    std::vector<uint32_t> mergeable_;  // indices into vertices_, grouped by part, each in its tree's order
-    std::vector<Vec3> points_;         // their positions, in the same order
+    std::vector<uint32_t> mergeable_;   // indices into vertices_, grouped by part, each in its tree's order
+    std::vector<Vec3> points_;          // their positions, in the same order
+    std::vector<MergeRecord> records_;  // and what merges read, in the same order
     std::vector<std::unique_ptr<Part>> parts_;
 };
 

@@ -60,14 +60,13 @@ uint64_t VertexMerging::prepare(uint64_t sampleIndex, tbb::task_arena& arena) {
     return traced;
 }
 
-void VertexMerging::merge(int px, int py, const std::vector<PathVertex>& eye, ContributionSink& sink) const {
+void VertexMerging::merge(int px, int py, const std::vector<PathVertex>& eye, ContributionSink& sink,
+                          std::vector<uint32_t>& found, PathDensities& d) const {
     const int nE = int(eye.size()), K = settings_.maxLength;
-    std::vector<uint32_t> found;
-    PathDensities d;
     for (int t = 2; t <= nE && t <= K; ++t) {  // k = s + t - 2 >= t - 1 + 1
         const PathVertex& z = eye[size_t(t - 1)];
         if (z.kind != VertexKind::Surface || z.delta || !z.bsdf.valid()) continue;
-        store_.query(z.p, float(radius_), found);
+        store_.queryRecords(z.p, float(radius_), found);
         mergeAt(px, py, eye, t, found, d, sink);
         if (settings_.algorithm == Algorithm::PPM) break;  // PPM merges once, at the first non-specular vertex
     }
@@ -78,8 +77,8 @@ void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, 
                             const std::vector<uint32_t>& found, PathDensities& d, ContributionSink& sink) const {
     const PathVertex& z = eye[size_t(t - 1)];
     const float norm = float(1.0 / weights_.eta());
-    for (uint32_t i : found) {
-        const StoredLightVertex& y = store_.vertex(i);
+    for (uint32_t r : found) {
+        const MergeRecord& y = store_.mergeRecord(r);
         const int s = y.depth + 1, k = s + t - 2;
         if (k > settings_.maxLength) continue;
         const BsdfEval ez = z.bsdf.evaluate(y.wi);
@@ -92,7 +91,7 @@ void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, 
         c.y = py;
         c.unweighted = z.beta * ez.f * y.beta * norm;
         if (isBlack(c.unweighted)) continue;
-        c.weight = float(recursive_ ? mergeWeightRecursive(z, ez, i) : explicitWeight(d, i, eye, t, ez));
+        c.weight = float(recursive_ ? recursiveWeight(z, ez, y) : explicitWeight(d, y.vertex, eye, t, ez));
         c.weighted = c.unweighted * c.weight;
         sink.add(c);
     }
@@ -101,7 +100,15 @@ void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, 
 // [G12] eqs. 38, 39: revY, z's BSDF towards y's previous vertex (z's
 // Russian roulette), revZ, towards z's previous vertex (y's); PPM: 1.
 double VertexMerging::mergeWeightRecursive(const PathVertex& z, const BsdfEval& ez, uint32_t lightVertex) const {
-    const StoredLightVertex& y = store_.vertex(lightVertex);
+    const StoredLightVertex& v = store_.vertex(lightVertex);
+    MergeRecord y;
+    y.continuation = v.continuation;
+    y.dVCM = v.dVCM;
+    y.dVM = v.dVM;
+    return recursiveWeight(z, ez, y);
+}
+
+double VertexMerging::recursiveWeight(const PathVertex& z, const BsdfEval& ez, const MergeRecord& y) const {
     if (settings_.algorithm == Algorithm::PPM) return 1.0;
     const float cz = settings_.russianRoulette ? z.bsdf.continuationProb() : 1.f;
     return recursiveMis_.merge(double(ez.pdfFwd) * cz, y.dVCM, y.dVM, double(ez.pdfRev) * y.continuation, z);

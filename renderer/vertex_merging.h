@@ -30,8 +30,10 @@ public:
     // the light subpaths of every pixel, the store, the radius r_{sampleIndex+1}.
     // Returns the rays traced.
     uint64_t prepare(uint64_t sampleIndex, tbb::task_arena& arena);
-    // The merges at the eye subpath z0 .. z_{nE-1} of pixel (px, py).
-    void merge(int px, int py, const std::vector<PathVertex>& eye, ContributionSink& sink) const;
+    // The merges at the eye subpath z0 .. z_{nE-1} of pixel (px, py); found
+    // and d: the caller's working memory (no allocation per sample).
+    void merge(int px, int py, const std::vector<PathVertex>& eye, ContributionSink& sink, std::vector<uint32_t>& found,
+               PathDensities& d) const;
     // The stored light subpath of `pixel` (y * width + x), y0 .. y_{n-1} with
     // n <= maxVertices, as the walk traced it (the BSDFs rebuilt), for the
     // connections; pDirect0: y0's density under light sampling from y1.
@@ -61,6 +63,7 @@ public:
     double mergeWeightRecursive(const PathVertex& z, const BsdfEval& ez, uint32_t lightVertex) const;
 
 private:
+    double recursiveWeight(const PathVertex& z, const BsdfEval& ez, const MergeRecord& y) const;
     double explicitWeight(PathDensities& d, uint32_t lightVertex, const std::vector<PathVertex>& eye, int t,
                           const BsdfEval& ez) const;
     void mergeAt(int px, int py, const std::vector<PathVertex>& eye, int t, const std::vector<uint32_t>& found,
