@@ -23,14 +23,22 @@ VertexMerging::VertexMerging(const Scene& scene, const RenderSettings& settings,
       plan_(plan),
       lightPaths_(lightPaths),
       // Merges need s <= K light vertices (t >= 2 eye vertices, k = s + t - 2 <= K).
-      tracer_(scene, settings, settings.maxLength, lightPaths),
+      tracer_(scene, settings, settings.maxLength),
       weights_(MisConfig{settings.heuristic}, settings.algorithm, plan),
+      recursiveMis_(MisConfig{settings.heuristic}, TechniqueSet{}, lightPaths),
       schedule_(mergeRadius(settings, scene.bounds())),
       classifier_(scene.materials) {
+    recursive_ = TechniqueMask::parse(settings.techniques, settings.maxLength).isAll() && !settings.explicitMis;
     if (!settings.paths.empty()) filter_ = PathExpression::parse(settings.paths);
 }
 
 uint64_t VertexMerging::prepare(uint64_t sampleIndex, tbb::task_arena& arena) {
+    // r_i for iteration i = sampleIndex + 1; eta = pi r^2 N_L (Georgiev et al. 2012, eq. 15).
+    radius_ = schedule_.at(sampleIndex + 1);
+    weights_.setEta(kPi * radius_ * radius_ * lightPaths_);
+    const bool vm = settings_.algorithm != Algorithm::PPM;  // PPM's weights are indicators
+    recursiveMis_.setMerging(
+        {vm ? recursiveMis_.mis(weights_.eta()) : 0.0, settings_.algorithm == Algorithm::VCM, wrongDvm_});
     const int w = scene_.camera.width(), h = scene_.camera.height();
     const int tiles = (h + kRowsPerTile - 1) / kRowsPerTile;
     chunks_.resize(size_t(tiles));
@@ -43,29 +51,25 @@ uint64_t VertexMerging::prepare(uint64_t sampleIndex, tbb::task_arena& arena) {
             chunk.clear();
             for (int y = tile * kRowsPerTile; y < std::min(h, (tile + 1) * kRowsPerTile); ++y)
                 for (int x = 0; x < w; ++x) {
-                    rays.local() += tracer_.trace(uint64_t(y) * w + x, sampleIndex, sp);
-                    if (!sp.y.empty()) chunk.add(sp, uint32_t(y) * w + x, settings_.russianRoulette, classifier_);
+                    rays.local() += tracer_.trace(uint64_t(y) * w + x, sampleIndex, recursiveMis_, sp);
+                    // One subpath per pixel, maybe empty.
+                    chunk.add(sp, uint32_t(y) * w + x, settings_.russianRoulette, classifier_);
                 }
         });
     });
     uint64_t traced = 0;
     for (uint64_t r : rays) traced += r;
-    store_.build(chunks_);
-    // r_i for iteration i = sampleIndex + 1; eta = pi r^2 N_L (Georgiev et al. 2012, eq. 15).
-    radius_ = schedule_.at(sampleIndex + 1);
-    weights_.setEta(kPi * radius_ * radius_ * lightPaths_);
+    arena.execute([&] { store_.build(chunks_); });
     return traced;
 }
 
 void VertexMerging::merge(int px, int py, const std::vector<PathVertex>& eye, ContributionSink& sink,
-                          SampleObserver* observer) const {
+                          std::vector<uint32_t>& found, PathDensities& d, SampleObserver* observer) const {
     const int nE = int(eye.size()), K = settings_.maxLength;
-    std::vector<uint32_t> found;
-    PathDensities d;
     for (int t = 2; t <= nE && t <= K; ++t) {  // k = s + t - 2 >= t - 1 + 1
         const PathVertex& z = eye[size_t(t - 1)];
         if (z.kind != VertexKind::Surface || z.delta || !z.bsdf.valid()) continue;
-        store_.query(z.p, float(radius_), found);
+        store_.queryRecords(z.p, float(radius_), found);
         mergeAt(px, py, eye, t, found, d, sink, observer);
         if (settings_.algorithm == Algorithm::PPM) break;  // PPM merges once, at the first non-specular vertex
     }
@@ -77,8 +81,8 @@ void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, 
                             SampleObserver* observer) const {
     const PathVertex& z = eye[size_t(t - 1)];
     const float norm = float(1.0 / weights_.eta());
-    for (uint32_t i : found) {
-        const StoredLightVertex& y = store_.vertex(i);
+    for (uint32_t r : found) {
+        const MergeRecord& y = store_.mergeRecord(r);
         const int s = y.depth + 1, k = s + t - 2;
         if (k > settings_.maxLength || plan_.mergeSlot(k) < 0) continue;  // beyond K, or switched off by the mask
         const BsdfEval ez = z.bsdf.evaluate(y.wi);
@@ -91,10 +95,11 @@ void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, 
         c.y = py;
         c.unweighted = z.beta * ez.f * y.beta * norm;
         if (isBlack(c.unweighted)) continue;
+        const uint32_t i = y.vertex;  // the stored light vertex
         const bool matches = !filter_ || inClass(i, eye, t);
         if (!matches && !observer) continue;
-        fillMergeDensities(d, i, eye, t, ez);
-        c.weight = float(weights_.merge(d, s - 1));
+        if (observer || !recursive_) fillMergeDensities(d, i, eye, t, ez);  // the explicit weight's densities
+        c.weight = float(recursive_ ? recursiveWeight(z, ez, y) : weights_.merge(d, s - 1));
         c.weighted = c.unweighted * c.weight;
         if (observer) observer->merge({s, t, i, radius_, norm, z.beta, ez.f, y.beta, &d, matches}, c, *this, eye);
         if (matches) sink.add(c);
@@ -106,6 +111,53 @@ bool VertexMerging::inClass(uint32_t lightVertex, const std::vector<PathVertex>&
     const StoredLightVertex& y = store_.vertex(lightVertex);
     const uint32_t first = store_.path(y.path).first;
     return classifier_.matchesMerge(*filter_, store_.classes(first + 1), int(y.depth) - 1, eye, t);
+}
+
+// [G12] eqs. 38, 39: revY, z's BSDF towards y's previous vertex (z's
+// Russian roulette), revZ, towards z's previous vertex (y's); PPM: 1.
+double VertexMerging::mergeWeightRecursive(const PathVertex& z, const BsdfEval& ez, uint32_t lightVertex) const {
+    const StoredLightVertex& v = store_.vertex(lightVertex);
+    MergeRecord y;
+    y.continuation = v.continuation;
+    y.dVCM = v.dVCM;
+    y.dVM = v.dVM;
+    return recursiveWeight(z, ez, y);
+}
+
+double VertexMerging::recursiveWeight(const PathVertex& z, const BsdfEval& ez, const MergeRecord& y) const {
+    if (settings_.algorithm == Algorithm::PPM) return 1.0;
+    const float cz = settings_.russianRoulette ? z.bsdf.continuationProb() : 1.f;
+    return recursiveMis_.merge(double(ez.pdfFwd) * cz, y.dVCM, y.dVM, double(ez.pdfRev) * y.continuation, z);
+}
+
+void VertexMerging::lightSubpath(uint64_t pixel, int maxVertices, std::vector<PathVertex>& y, double& pDirect0) const {
+    const StoredLightPath& path = store_.path(uint32_t(pixel));
+    y.clear();
+    y.reserve(size_t(maxVertices) + 1);
+    pDirect0 = path.pDirect0;
+    for (uint32_t i = 0; i < path.count && int(i) < maxVertices; ++i) {
+        const StoredLightVertex& v = store_.vertex(path.first + i);
+        PathVertex& q = y.emplace_back();
+        q.p = v.p;
+        q.n = v.n;
+        q.ns = v.ns;
+        q.beta = v.beta;
+        q.pdfFwd = v.pdfFwd;
+        q.pdfRev = v.pdfRev;
+        q.dVCM = v.dVCM;
+        q.dVC = v.dVC;
+        q.dVM = v.dVM;
+        q.light = v.light;
+        q.material = v.material;
+        q.uv = v.uv;
+        q.kind = v.kind;
+        q.infinite = v.infinite;
+        if (v.kind != VertexKind::Surface) continue;
+        // As the walk built it (random_walk.cpp): the photon's incoming direction is the fixed one.
+        const Material& mat = scene_.materials[size_t(v.material)];
+        q.bsdf.init(mat, scene_.diffuseAlbedo(mat, v.uv), v.n, v.ns, v.wi, TransportMode::Importance);
+        q.delta = q.bsdf.isDelta();
+    }
 }
 
 void VertexMerging::fillMergeDensities(PathDensities& d, uint32_t lightVertex, const std::vector<PathVertex>& eye,
