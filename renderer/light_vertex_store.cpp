@@ -196,7 +196,7 @@ size_t LightVertexStore::bytes() const {
     const size_t tree = mergeable_.size() * sizeof(uint32_t) + mergeable_.size() / 8 * 64;
     return vertices_.capacity() * sizeof(StoredLightVertex) + paths_.capacity() * sizeof(StoredLightPath) +
            mergeable_.capacity() * sizeof(uint32_t) + classes_.capacity() + points_.capacity() * sizeof(Vec3) +
-           records_.capacity() * sizeof(MergeRecord) + tree;
+           records_.capacity() * sizeof(MergeableVertex) + tree;
 }
 
 }  // namespace pl

@@ -39,7 +39,7 @@ struct StoredLightVertex {
 
 // What a merge reads of a mergeable vertex, in the trees' order (queries
 // read neighbouring records).
-struct MergeRecord {
+struct MergeableVertex {
     Vec3 wi{0.f};
     Rgb beta{0.f};
     float continuation = 1.f;
@@ -93,7 +93,7 @@ public:
     void query(const Vec3& p, float r, std::vector<uint32_t>& out) const;
     // The same as indices of merge records (mergeRecord(i).vertex: the vertex).
     void queryRecords(const Vec3& p, float r, std::vector<uint32_t>& out) const;
-    const MergeRecord& mergeRecord(uint32_t i) const { return records_[i]; }
+    const MergeableVertex& mergeRecord(uint32_t i) const { return records_[i]; }
 
 private:
     struct Part;
@@ -102,9 +102,9 @@ private:
     std::vector<StoredLightVertex> vertices_;
     std::vector<StoredLightPath> paths_;
     std::vector<VertexClass> classes_;
-    std::vector<uint32_t> mergeable_;   // indices into vertices_, grouped by part, each in its tree's order
-    std::vector<Vec3> points_;          // their positions, in the same order
-    std::vector<MergeRecord> records_;  // and what merges read, in the same order
+    std::vector<uint32_t> mergeable_;       // indices into vertices_, grouped by part, each in its tree's order
+    std::vector<Vec3> points_;              // their positions, in the same order
+    std::vector<MergeableVertex> records_;  // and what merges read, in the same order
     std::vector<std::unique_ptr<Part>> parts_;
 };
 

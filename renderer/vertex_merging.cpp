@@ -82,7 +82,7 @@ void VertexMerging::mergeAt(int px, int py, const std::vector<PathVertex>& eye, 
     const PathVertex& z = eye[size_t(t - 1)];
     const float norm = float(1.0 / weights_.eta());
     for (uint32_t r : found) {
-        const MergeRecord& y = store_.mergeRecord(r);
+        const MergeableVertex& y = store_.mergeRecord(r);
         const int s = y.depth + 1, k = s + t - 2;
         if (k > settings_.maxLength || plan_.mergeSlot(k) < 0) continue;  // beyond K, or switched off by the mask
         const BsdfEval ez = z.bsdf.evaluate(y.wi);
@@ -117,14 +117,14 @@ bool VertexMerging::inClass(uint32_t lightVertex, const std::vector<PathVertex>&
 // Russian roulette), revZ, towards z's previous vertex (y's); PPM: 1.
 double VertexMerging::mergeWeightRecursive(const PathVertex& z, const BsdfEval& ez, uint32_t lightVertex) const {
     const StoredLightVertex& v = store_.vertex(lightVertex);
-    MergeRecord y;
+    MergeableVertex y;
     y.continuation = v.continuation;
     y.dVCM = v.dVCM;
     y.dVM = v.dVM;
     return recursiveWeight(z, ez, y);
 }
 
-double VertexMerging::recursiveWeight(const PathVertex& z, const BsdfEval& ez, const MergeRecord& y) const {
+double VertexMerging::recursiveWeight(const PathVertex& z, const BsdfEval& ez, const MergeableVertex& y) const {
     if (settings_.algorithm == Algorithm::PPM) return 1.0;
     const float cz = settings_.russianRoulette ? z.bsdf.continuationProb() : 1.f;
     return recursiveMis_.merge(double(ez.pdfFwd) * cz, y.dVCM, y.dVM, double(ez.pdfRev) * y.continuation, z);

@@ -72,7 +72,7 @@ public:
     double mergeWeightRecursive(const PathVertex& z, const BsdfEval& ez, uint32_t lightVertex) const;
 
 private:
-    double recursiveWeight(const PathVertex& z, const BsdfEval& ez, const MergeRecord& y) const;
+    double recursiveWeight(const PathVertex& z, const BsdfEval& ez, const MergeableVertex& y) const;
     void mergeAt(int px, int py, const std::vector<PathVertex>& eye, int t, const std::vector<uint32_t>& found,
                  PathDensities& d, ContributionSink& sink, SampleObserver* observer) const;
     bool inClass(uint32_t lightVertex, const std::vector<PathVertex>& eye, int t) const;

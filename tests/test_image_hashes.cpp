@@ -2,11 +2,13 @@
 // configurations (every classroom scene x PT / LT / BPT x balance / power /
 // uniform, technique masks, Russian roulette, explicit MIS, a thin lens; 2 spp
 // at 96x96, seed 5), a hash of the float image, of every technique image, and
-// of the path records of a few samples, compared with tests/data/image_hashes.txt.
+// of the path records of a few samples, compared with tests/data/image_hashes*.txt.
 // The same bits, not "within tolerance". After a change that is meant to alter
-// the numbers, re-record with PATHLAB_RECORD_HASHES=1 and say why in the commit.
+// the numbers, re-record with PATHLAB_RECORD_HASHES=1, remove the other
+// machines' recordings (they are stale then) and say why in the commit.
 #include <gtest/gtest.h>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -161,30 +163,51 @@ std::map<std::string, std::string> computeAll() {
     return out;
 }
 
-const std::string kFile = std::string(PATHLAB_SOURCE_DIR) + "/tests/data/image_hashes.txt";
+// Recordings: image_hashes.txt, and the same code recorded on machines whose
+// floating point differs in the last bits (another CPU, another libm):
+// image_hashes-NAME.txt. The bits must equal one recording in full.
+const std::string kDir = std::string(PATHLAB_SOURCE_DIR) + "/tests/data";
 
-TEST(ImageHashes, SameBitsAsRecorded) {
-    const auto now = computeAll();
-    if (std::getenv("PATHLAB_RECORD_HASHES")) {
-        std::ofstream f(kFile);
-        for (const auto& [label, h] : now) f << label << " = " << h << "\n";
-        GTEST_SKIP() << "recorded " << now.size() << " hashes in " << kFile;
-    }
-    std::ifstream f(kFile);
-    ASSERT_TRUE(f) << kFile << ": missing (record with PATHLAB_RECORD_HASHES=1)";
+std::map<std::string, std::string> readRecording(const std::filesystem::path& file) {
+    std::ifstream f(file);
     std::map<std::string, std::string> recorded;
     for (std::string line; std::getline(f, line);)
         if (auto eq = line.rfind(" = "); eq != std::string::npos) recorded[line.substr(0, eq)] = line.substr(eq + 3);
-    EXPECT_EQ(recorded.size(), now.size()) << "the list of configurations changed";
-    int differ = 0;
-    for (const auto& [label, h] : now) {
-        auto it = recorded.find(label);
-        if (it == recorded.end())
-            ADD_FAILURE() << "not recorded: " << label;
-        else if (it->second != h && ++differ <= 20)
-            ADD_FAILURE() << "different bits: " << label;
+    return recorded;
+}
+
+// The labels whose hashes differ from the recording (or are missing from it).
+std::vector<std::string> differences(const std::map<std::string, std::string>& now,
+                                     const std::map<std::string, std::string>& recorded) {
+    std::vector<std::string> out;
+    for (const auto& [label, h] : now)
+        if (auto it = recorded.find(label); it == recorded.end() || it->second != h) out.push_back(label);
+    if (recorded.size() != now.size()) out.push_back("(the list of configurations changed)");
+    return out;
+}
+
+TEST(ImageHashes, SameBitsAsRecorded) {
+    const auto now = computeAll();
+    if (const char* name = std::getenv("PATHLAB_RECORD_HASHES")) {
+        // PATHLAB_RECORD_HASHES=1: image_hashes.txt; =NAME: image_hashes-NAME.txt.
+        const std::string file =
+            kDir + (std::string(name) == "1" ? "/image_hashes.txt" : "/image_hashes-" + std::string(name) + ".txt");
+        std::ofstream f(file);
+        for (const auto& [label, h] : now) f << label << " = " << h << "\n";
+        GTEST_SKIP() << "recorded " << now.size() << " hashes in " << file;
     }
-    EXPECT_EQ(differ, 0) << "configurations whose bits changed";
+    std::string closest;
+    std::vector<std::string> fewest;
+    for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind("image_hashes", 0) != 0 || entry.path().extension() != ".txt") continue;
+        const std::vector<std::string> d = differences(now, readRecording(entry.path()));
+        if (d.empty()) return;  // the same bits as this recording
+        if (closest.empty() || d.size() < fewest.size()) closest = name, fewest = d;
+    }
+    ASSERT_FALSE(closest.empty()) << kDir << ": no image_hashes*.txt (record with PATHLAB_RECORD_HASHES=1)";
+    for (size_t i = 0; i < fewest.size() && i < 20; ++i) ADD_FAILURE() << "different bits: " << fewest[i];
+    FAIL() << fewest.size() << " configurations differ from the closest recording, " << closest;
 }
 
 }  // namespace

@@ -350,6 +350,7 @@ TEST(RenderSession, MergeQueryIsTheStoresOwnAnswer) {
     RenderSession session(2);
     session.setScene(scene, s);
     session.setTarget(3, 0);
+    ASSERT_TRUE(session.waitUntilIdle(120));  // the three iterations done: the live store is the third's
     auto ref = renderedBy(*scene, s, 3);
     auto first = renderedBy(*scene, s, 1);
     const LightVertexStore& store = ref->merging()->store();
