@@ -451,6 +451,7 @@ void RenderSession::run() {
         if (restart_) {
             restart_ = false;
             resetRequested_ = false;
+            ++generation_;  // now: waitUntilIdle() waits while the new renderer is built unlocked
             auto scene = pendingScene_;
             RenderSettings settings = pendingSettings_;
             auto old = std::move(renderer_);
@@ -477,7 +478,6 @@ void RenderSession::run() {
             priority_ = std::move(priority);
             plan_ = renderer_ ? std::make_shared<TechniquePlan>(renderer_->integrator().plan()) : nullptr;
             error_ = error;
-            ++generation_;
             lk.unlock();
             publish(true);
             lastTechniques = Clock::now();
