@@ -46,4 +46,11 @@ inline MeanSe meanSe(const std::vector<double>& v) {
     return r;
 }
 
+// Keeps the eye subpath z0 .. z_{nE-1} of the last recorded sample.
+struct EyeCapture final : SampleObserver {
+    std::vector<PathVertex> eye;
+    void technique(const TechniqueSample&, const Contribution&, double, double) override {}
+    void subpaths(const std::vector<PathVertex>&, const std::vector<PathVertex>& e) override { eye = e; }
+};
+
 }  // namespace pl::test

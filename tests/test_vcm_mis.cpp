@@ -16,12 +16,7 @@ using namespace pl;
 
 namespace {
 constexpr int kW = 24, kH = 24;
-
-struct EyeCapture final : SampleObserver {
-    std::vector<PathVertex> eye;
-    void technique(const TechniqueSample&, const Contribution&, double, double) override {}
-    void subpaths(const std::vector<PathVertex>&, const std::vector<PathVertex>& e) override { eye = e; }
-};
+using test::EyeCapture;
 
 double sumOfWeights(const VcmWeights& w, const PathDensities& d) {
     double sum = 0.0;

@@ -21,12 +21,7 @@ using namespace pl;
 
 namespace {
 constexpr int kW = 24, kH = 24;
-
-struct EyeCapture final : SampleObserver {
-    std::vector<PathVertex> eye;
-    void technique(const TechniqueSample&, const Contribution&, double, double) override {}
-    void subpaths(const std::vector<PathVertex>&, const std::vector<PathVertex>& e) override { eye = e; }
-};
+using test::EyeCapture;
 
 struct Case {
     const char* scene;
