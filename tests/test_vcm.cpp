@@ -8,10 +8,8 @@
 //    eye vertex's horizon); a merge normalised without the pi (a wrong
 //    kernel) must miss by many standard errors;
 //  - the diffuse Cornell box: VCM's image mean agrees with BPT's within
-//    3 standard errors plus the merging bias, and with the radius
-//    shrinking (alpha = 0.75) BPM's error against a BPT reference falls from
-//    4 to 32 iterations, while with a fixed radius (alpha = 1, the wrong
-//    schedule) the bias stays and the error does not fall;
+//    3 standard errors plus the merging bias (the rate at which the bias
+//    vanishes: test_vcm_consistency.cpp);
 //  - sds: the caustic seen in the mirror (light, glass, glass, floor,
 //    mirror, eye) has no (s,t) technique: BPT leaves the floor there in the
 //    glass sphere's shadow, PPM, BPM and VCM show the caustic.
@@ -109,26 +107,6 @@ double meanOf(const Image& img) {
     return s / double(img.rgb.size());
 }
 
-// Root mean square difference of 4x4-pixel block means (noise of single pixels averaged down).
-double blockRmse(const Image& a, const Image& b) {
-    double sum = 0;
-    int n = 0;
-    for (int by = 0; by + 4 <= a.height; by += 4)
-        for (int bx = 0; bx + 4 <= a.width; bx += 4) {
-            double d = 0;
-            for (int y = by; y < by + 4; ++y)
-                for (int x = bx; x < bx + 4; ++x)
-                    for (int c = 0; c < 3; ++c) {
-                        const size_t i = (size_t(y) * a.width + x) * 3 + c;
-                        d += double(a.rgb[i]) - b.rgb[i];
-                    }
-            d /= 48.0;
-            sum += d * d;
-            ++n;
-        }
-    return std::sqrt(sum / n);
-}
-
 RenderSettings cornellSettings(Algorithm a, double alpha) {
     RenderSettings st;
     st.algorithm = a;
@@ -169,25 +147,6 @@ TEST_F(VcmCornell, ImageMeanAgreesWithBpt) {
         const double ref = meanOf(*reference_);
         EXPECT_NEAR(v.mean, ref, 3 * v.se + 0.02 * ref) << algorithmName(a) << " se " << v.se;
     }
-}
-
-// Consistency of BPM (merges only, so the kernel's bias shows): with the radius shrinking the error falls from 4 to 32
-// iterations; with a fixed radius (alpha = 1, the wrong schedule) the bias
-// of a large kernel stays and the error hardly falls.
-TEST_F(VcmCornell, ErrorFallsOnlyWithShrinkingRadius) {
-    auto ratio = [&](double alpha) {
-        RenderSettings st = cornellSettings(Algorithm::BPM, alpha);
-        st.mergeRadius = 0.6 * scene_->bounds().radius;
-        const double e4 = blockRmse(render(*scene_, st, 4), *reference_);
-        const double e32 = blockRmse(render(*scene_, st, 32), *reference_);
-        std::printf("alpha %.2f: block RMSE %.5f at 4, %.5f at 32 iterations (ratio %.3f)\n", alpha, e4, e32, e32 / e4);
-        return e32 / e4;
-    };
-    const double shrinking = ratio(0.75), fixed = ratio(1.0);
-    // Measured: 0.85 and 1.01 (a kernel this large is past the r^2 regime, where 8^-0.25 = 0.59 is predicted).
-    EXPECT_LT(shrinking, 0.9);
-    EXPECT_GT(fixed, 0.95);
-    EXPECT_LT(shrinking, fixed);
 }
 
 // sds: the mirrored caustic. The caustic lands on the floor under the glass
