@@ -30,7 +30,7 @@ PixelHistogram pixelHistogram(const PixelSamples& s, const TechniquePlan& plan, 
     std::vector<double> sum(size_t(plan.slotCount()), 0.0);
     for (const RegionContribution& r : s.contributions) {
         const double v = contributionValue(r.c.weighted);
-        if (!(v > 0.0) || r.c.slot < 0) continue;
+        if (!(v > 0.0) || r.c.slot < 0 || size_t(r.c.slot) >= sum.size()) continue;
         lo = std::min(lo, std::log10(v));
         hi = std::max(hi, std::log10(v));
         sum[size_t(r.c.slot)] += v;
@@ -50,10 +50,11 @@ PixelHistogram pixelHistogram(const PixelSamples& s, const TechniquePlan& plan, 
     h.counts.assign(size_t(h.layers()), std::vector<uint64_t>(size_t(h.bins), 0));
     for (const RegionContribution& r : s.contributions) {
         const int b = h.binOf(contributionValue(r.c.weighted));
-        if (b < 0 || r.c.slot < 0)
+        const int layer = r.c.slot < 0 || r.c.slot >= plan.slotCount() ? -1 : h.layerOf(r.c.technique());
+        if (b < 0 || layer < 0)
             ++h.zeros;
         else
-            ++h.counts[size_t(h.layerOf(r.c.st))][size_t(b)];
+            ++h.counts[size_t(layer)][size_t(b)];
     }
     return h;
 }

@@ -1,5 +1,6 @@
 #include "pixel_samples.h"
 #include <chrono>
+#include <memory>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -7,6 +8,24 @@
 namespace pl {
 
 namespace {
+// The render's integrator and, for PPM, BPM and VCM, its light vertex store
+// (one light subpath per pixel, as in ProgressiveRenderer), so that merges,
+// connections and weights are the render's.
+struct RenderIntegrator {
+    BidirectionalIntegrator integ;
+    std::unique_ptr<VertexMerging> merging;
+    RenderIntegrator(const Scene& scene, const RenderSettings& settings) : integ(scene, settings) {
+        if (!usesMerging(settings.algorithm)) return;
+        merging = std::make_unique<VertexMerging>(scene, settings, integ.plan(),
+                                                  double(scene.camera.width()) * scene.camera.height());
+        integ.setMerging(merging.get());
+    }
+    // The light subpaths of iteration `sample`, before its eye samples.
+    void prepare(uint64_t sample, tbb::task_arena& arena) {
+        if (merging) merging->prepare(sample, arena);
+    }
+};
+
 // One iteration over the whole image, one list per row (merged in row order).
 void recordIteration(const BidirectionalIntegrator& integ, int w, const PixelRegion& region, uint64_t sample,
                      std::vector<std::vector<RegionContribution>>& rows, uint64_t& rejected,
@@ -30,7 +49,8 @@ void recordIteration(const BidirectionalIntegrator& integ, int w, const PixelReg
 
 PixelSamples recordPixelSamples(const Scene& scene, const RenderSettings& settings, const PixelRegion& region,
                                 int iterations, const PixelSampleRun& run) {
-    const BidirectionalIntegrator integ(scene, settings);
+    RenderIntegrator render(scene, settings);
+    const BidirectionalIntegrator& integ = render.integ;
     auto t0 = std::chrono::steady_clock::now();
     PixelSamples out;
     out.region = region;
@@ -39,6 +59,7 @@ PixelSamples recordPixelSamples(const Scene& scene, const RenderSettings& settin
     tbb::task_arena own(run.threads > 0 ? run.threads : int(tbb::task_arena::automatic));
     tbb::task_arena& arena = run.arena ? *run.arena : own;
     for (int it = 0; it < iterations; ++it) {
+        render.prepare(uint64_t(it), arena);
         arena.execute([&] {
             recordIteration(integ, scene.camera.width(), region, uint64_t(it), rows, out.rejected, run.cancel);
         });
@@ -57,7 +78,7 @@ PixelSamples recordPixelSamples(const Scene& scene, const RenderSettings& settin
 namespace {
 std::optional<RegionContribution> firstOf(const std::vector<RegionContribution>& list, const Technique& st) {
     for (const RegionContribution& r : list)
-        if (r.c.st == st && !isBlack(r.c.weighted)) return r;
+        if (r.c.technique() == st && !isBlack(r.c.weighted)) return r;
     return std::nullopt;
 }
 }  // namespace
@@ -66,8 +87,9 @@ std::optional<RegionContribution> findContribution(const Scene& scene, const Ren
                                                    const Technique& st, uint64_t firstSample, int samples,
                                                    double maxSeconds, int threads) {
     const auto t0 = std::chrono::steady_clock::now();
-    const BidirectionalIntegrator integ(scene, settings);
-    if (!integ.plan().active(st.s, st.t)) return std::nullopt;
+    RenderIntegrator render(scene, settings);
+    const BidirectionalIntegrator& integ = render.integ;
+    if (integ.plan().slotOf(st) < 0) return std::nullopt;  // not active (or no merging cell)
     const PixelRegion region{x, y, 1, 1};
     std::vector<std::vector<RegionContribution>> rows(size_t(scene.camera.height()));
     BidirectionalIntegrator::Scratch sc;
@@ -75,7 +97,8 @@ std::optional<RegionContribution> findContribution(const Scene& scene, const Ren
     for (int n = 0; n < samples; ++n) {
         const uint64_t sample = firstSample + uint64_t(n);
         std::optional<RegionContribution> hit;
-        if (st.t >= 2) {  // the pixel's own sample
+        render.prepare(sample, arena);
+        if (st.t >= 2) {  // the pixel's own sample (merges too: st.t = k + 2)
             RegionSink sink(region, rows[0]);
             sink.setSource(x, y, sample);
             integ.sample(x, y, sample, sink, sc);

@@ -5,7 +5,9 @@
 // The pixel's own samples give its t >= 2 contributions; its t <= 1
 // contributions are splats that the light subpaths of any pixel's samples
 // deposit, so every sample of the whole image is run for each iteration (the
-// cost of N iterations of `pathlab render`, minus the film).
+// cost of N iterations of `pathlab render`, minus the film). Under PPM, BPM
+// and VCM each iteration first stores its light subpaths, as the render does,
+// and the merges are recorded with the rest.
 // The recorded list is in the film's order: per iteration, the samples in
 // row-major order of their source pixel, each sample's contributions in the
 // order the integrator made them. filmValue() sums them as the film does
@@ -19,6 +21,7 @@
 #include <vector>
 #include "renderer/bpt.h"
 #include "renderer/region_sink.h"
+#include "renderer/vertex_merging.h"
 
 #include <tbb/task_arena.h>
 

@@ -27,7 +27,8 @@ PixelStudy studyPixel(const Scene& scene, const PixelStudyRequest& q, const Pixe
     check(scene, q);
     PixelStudy out;
     out.request = q;
-    const TechniquePlan plan(scene, q.settings.maxLength, techniqueMask(q.settings));
+    TechniquePlan plan(scene, q.settings.maxLength, techniqueMask(q.settings));
+    if (usesMerging(q.settings.algorithm)) plan.addMergeCells();  // as the integrator's plan (bpt.cpp)
     int done = 0;
     PixelSampleRun part = run;
     part.progress = [&](int n) {

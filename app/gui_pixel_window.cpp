@@ -153,8 +153,8 @@ void PixelWindow::panels(GuiState& st, viz::Canvas& canvas,
         if (!replay(st, index)) return;
         const RegionContribution& r = s->samples.contributions[size_t(index)];
         status("inspecting sample " + std::to_string(r.sample) + " of pixel " + std::to_string(r.sourceX) + "," +
-                   std::to_string(r.sourceY) + ": (" + std::to_string(r.c.st.s) + "," + std::to_string(r.c.st.t) +
-                   ") lands in " + std::to_string(r.c.x) + "," + std::to_string(r.c.y),
+                   std::to_string(r.sourceY) + ": " + techniqueLabel(r.c.technique()) + " lands in " +
+                   std::to_string(r.c.x) + "," + std::to_string(r.c.y),
                false);
     };
     if (auto m = clickableImage(histogramFb_)) {

@@ -5,7 +5,8 @@
 // first), or the whole record as JSON.
 // With --find S,T it first looks for a sample (from --sample on) where
 // technique (s,t) contributes to the pixel; for t <= 1 that is another
-// pixel's sample whose splat lands here, and that sample is shown.
+// pixel's sample whose splat lands here, and that sample is shown. --find mN
+// looks for a merge of length N (PPM, BPM, VCM) at the pixel's own samples.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -74,11 +75,15 @@ int inspectCommand(const RenderOptions& o, int px, int py, uint64_t sample, bool
 }
 
 namespace {
+// "S,T" for a technique, "mN" for the merges of length N.
 Technique parseTechnique(const std::string& text) {
     Technique st;
     char rest = 0;
+    int k = 0;
+    if (std::sscanf(text.c_str(), "m%d%c", &k, &rest) == 1 && k >= 2) return Technique::mergeCell(k);
     if (std::sscanf(text.c_str(), "%d,%d%c", &st.s, &st.t, &rest) != 2 || st.s < 0 || st.t < 0)
-        throw std::invalid_argument("--find: expected S,T (e.g. 2,1), got '" + text + "'");
+        throw std::invalid_argument("--find: expected S,T (e.g. 2,1) or mN (the merges of length N >= 2), got '" +
+                                    text + "'");
     return st;
 }
 
@@ -91,14 +96,14 @@ int findAndInspect(const RenderOptions& o, int px, int py, const Technique& st, 
                                  " image");
     const auto hit = findContribution(scene, o.settings, px, py, st, first, samples);
     if (!hit) {
-        std::fprintf(stderr, "pathlab: no sample in %llu..%llu where (%d,%d) contributes to pixel %d,%d\n",
-                     (unsigned long long)first, (unsigned long long)(first + uint64_t(samples) - 1), st.s, st.t, px,
-                     py);
+        std::fprintf(stderr, "pathlab: no sample in %llu..%llu where %s contributes to pixel %d,%d\n",
+                     (unsigned long long)first, (unsigned long long)(first + uint64_t(samples) - 1),
+                     techniqueLabel(st).c_str(), px, py);
         return 1;
     }
     if (!json)
-        std::printf("(%d,%d) contributes to pixel %d,%d in sample %llu of pixel %d,%d:\n", st.s, st.t, px, py,
-                    (unsigned long long)hit->sample, hit->sourceX, hit->sourceY);
+        std::printf("%s contributes to pixel %d,%d in sample %llu of pixel %d,%d:\n", techniqueLabel(st).c_str(), px,
+                    py, (unsigned long long)hit->sample, hit->sourceX, hit->sourceY);
     return inspectCommand(o, hit->sourceX, hit->sourceY, hit->sample, json);
 }
 }  // namespace
@@ -118,7 +123,9 @@ Subcommand addInspectCommand(CLI::App& cli) {
     addNoDefaultLightFlag(*inspect, o->flags.options);
     inspect->add_option("--pixel", o->pixel, "X,Y")->required();
     inspect->add_option("--sample", o->sample, "sample index (= iteration)")->capture_default_str();
-    inspect->add_option("--find", o->find, "S,T: the first sample from --sample on where (s,t) contributes here");
+    inspect->add_option(
+        "--find", o->find,
+        "S,T or mN: the first sample from --sample on where (s,t), or a merge of length N, contributes here");
     inspect->add_option("--find-samples", o->findSamples, "how many sample indices --find tries")
         ->check(CLI::Range(1, 1 << 24))
         ->capture_default_str();

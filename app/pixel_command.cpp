@@ -1,6 +1,6 @@
 // `pathlab pixel --pixel X,Y --samples N [--region WxH] [--json]`: every
 // contribution that lands in a pixel over the first N iterations, per
-// technique (s,t): its mean, variance and share of the pixel's variance,
+// technique (s,t) and merging cell mN: its mean, variance and share of the pixel's variance,
 // the largest single contribution and the sample (and source pixel) that
 // made it, and the total, which is the pixel of `pathlab render --spp N`.
 #include <cstdio>
@@ -22,6 +22,7 @@ nlohmann::json rgb(const Rgb& c) { return {c.x, c.y, c.z}; }
 nlohmann::json contributionJson(const RegionContribution& r) {
     return {{"s", r.c.st.s},
             {"t", r.c.st.t},
+            {"merge", r.c.merge},
             {"sample", r.sample},
             {"source", {r.sourceX, r.sourceY}},
             {"pixel", {r.c.x, r.c.y}},
@@ -50,6 +51,8 @@ nlohmann::json studyJson(const PixelStudy& p, const std::string& sceneName) {
     for (const TechniqueStatistics& t : s.techniques) {
         nlohmann::json e{{"s", t.st.s},
                          {"t", t.st.t},
+                         {"merge", t.st.merge},
+                         {"k", t.st.k()},
                          {"count", t.count},
                          {"mean", rgb(t.mean)},
                          {"value", t.value},
@@ -71,7 +74,7 @@ nlohmann::json studyJson(const PixelStudy& p, const std::string& sceneName) {
     for (size_t h = 0; h < p.breakdown.heuristics.size(); ++h) {
         nlohmann::json rows = nlohmann::json::array();
         for (const auto& r : p.breakdown.rows)
-            rows.push_back({{"s", r.st.s}, {"t", r.st.t}, {"weighted", r.weighted[h]}});
+            rows.push_back({{"s", r.st.s}, {"t", r.st.t}, {"merge", r.st.merge}, {"weighted", r.weighted[h]}});
         b[heuristicName(p.breakdown.heuristics[h])] = {{"total", p.breakdown.totals[h]}, {"techniques", rows}};
     }
     j["breakdown"] = b;
@@ -86,13 +89,13 @@ void printStudy(const PixelStudy& p, const std::string& sceneName) {
     std::printf(" of %s (%s, %s, seed %llu): %d iterations of the whole image in %.2f s\n", sceneName.c_str(),
                 algorithmName(rs.algorithm), heuristicName(rs.heuristic), (unsigned long long)rs.seed, s.iterations,
                 p.seconds);
-    std::printf("%3s %3s %8s %12s %12s %7s %12s %8s %11s %12s %10s\n", "s", "t", "count", "mean", "variance", "share",
-                "max", "max at", "from pixel", "unweighted", "std.err");
+    std::printf("%7s %8s %12s %12s %7s %12s %8s %11s %12s %10s\n", "(s,t)", "count", "mean", "variance", "share", "max",
+                "max at", "from pixel", "unweighted", "std.err");
     for (const TechniqueStatistics& t : s.techniques) {
         if (t.count == 0) continue;
         const RegionContribution& m = p.samples.contributions[size_t(t.maxIndex)];
         const std::string from = std::to_string(m.sourceX) + "," + std::to_string(m.sourceY);
-        std::printf("%3d %3d %8llu %12.6g %12.6g %6.1f%% %12.6g %8llu %11s %12.6g %10.3g\n", t.st.s, t.st.t,
+        std::printf("%7s %8llu %12.6g %12.6g %6.1f%% %12.6g %8llu %11s %12.6g %10.3g\n", techniqueLabel(t.st).c_str(),
                     (unsigned long long)t.count, t.value, t.variance, 100.0 * t.share, t.max,
                     (unsigned long long)m.sample, from.c_str(), t.unweighted, t.unweightedStdError);
     }
@@ -101,16 +104,16 @@ void printStudy(const PixelStudy& p, const std::string& sceneName) {
     std::printf("largest contributions:\n");
     for (int i : s.largest) {
         const RegionContribution& r = p.samples.contributions[size_t(i)];
-        std::printf("  (%d,%d) %.6g = w %.4g x f/p %.6g, sample %llu of pixel %d,%d\n", r.c.st.s, r.c.st.t,
-                    contributionValue(r.c.weighted), r.c.weight, contributionValue(r.c.unweighted),
-                    (unsigned long long)r.sample, r.sourceX, r.sourceY);
+        std::printf("  %s %.6g = w %.4g x f/p %.6g, sample %llu of pixel %d,%d\n",
+                    techniqueLabel(r.c.technique()).c_str(), contributionValue(r.c.weighted), r.c.weight,
+                    contributionValue(r.c.unweighted), (unsigned long long)r.sample, r.sourceX, r.sourceY);
     }
     if (p.breakdown.heuristics.size() < 2) return;
-    std::printf("weighted means per heuristic:\n%3s %3s", "s", "t");
+    std::printf("weighted means per heuristic:\n%7s", "(s,t)");
     for (MisHeuristic h : p.breakdown.heuristics) std::printf(" %12s", heuristicName(h));
     std::printf("\n");
     for (const auto& r : p.breakdown.rows) {
-        std::printf("%3d %3d", r.st.s, r.st.t);
+        std::printf("%7s", techniqueLabel(r.st).c_str());
         for (double v : r.weighted) std::printf(" %12.6g", v);
         std::printf("\n");
     }

@@ -14,6 +14,8 @@ struct Contribution {
     float weight = 0.f;   // w
     bool splat = false;   // t <= 1: lands on another pixel than the sample's own
     bool merge = false;   // a vertex merge of y_{s-1} and z_{t-1} (k = s + t - 2, vertex_merging.h)
+    // Its technique, or for a merge its merging cell.
+    Technique technique() const { return merge ? Technique::mergeCell(st.s + st.t - 2) : st; }
 };
 
 class ContributionSink {

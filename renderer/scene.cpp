@@ -265,8 +265,10 @@ void Scene::buildBvh() {
         embree_->geomIndex[id] = index;
     };
     for (size_t mi = 0; mi < meshes.size(); ++mi) {
-        const Mesh& m = meshes[mi];
+        Mesh& m = meshes[mi];
         if (m.triangles.empty()) continue;
+        // Embree reads the last float3 vertex with a 16-byte load: one spare vertex of storage behind it.
+        m.positions.reserve(m.positions.size() + 1);
         RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
         rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.positions.data(), 0, sizeof(Vec3),
                                    m.positions.size());

@@ -10,6 +10,11 @@ std::string techniqueName(const Technique& st) {
     return "k" + std::to_string(st.k()) + " (s=" + std::to_string(st.s) + ",t=" + std::to_string(st.t) + ")";
 }
 
+std::string techniqueLabel(const Technique& st) {
+    if (st.merge) return "m" + std::to_string(st.k());
+    return "(" + std::to_string(st.s) + "," + std::to_string(st.t) + ")";
+}
+
 TechniqueMask TechniqueMask::all(int maxLength) {
     TechniqueMask m;
     m.maxLength_ = maxLength;

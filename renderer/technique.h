@@ -18,6 +18,8 @@ struct Technique {
     static Technique mergeCell(int k) { return {-1, k + 2, true}; }
 };
 std::string techniqueName(const Technique& st);  // "k2 (s=1,t=2)", "k3 (merge)"
+// Short: "(1,2)" for a technique, "m3" (the --techniques item) for the merges of length 3.
+std::string techniqueLabel(const Technique& st);
 
 // Which techniques the user switched on. Syntax of parse(): comma separated
 // items, each optionally prefixed by '-' (remove): all, none, sN, tN, kN,

@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
 # `pathlab pixel`: its total is the pixel of `pathlab render --spp N` with the
 # same seed and settings (bit for bit, read back from a PFM), for BPT and LT on
-# cornell-smallvcm and on a caustic; the largest listed contribution replays
+# cornell-smallvcm and on a caustic, and for VCM, BPM and PPM (merges included); the largest listed contribution replays
 # with `pathlab inspect` (same technique, same w f/p, landing in the pixel);
-# `inspect --find` finds a splat that lands in the pixel; bad input is one line.
+# `inspect --find` finds a splat that lands in the pixel and (mN) a merge;
+# bad input is one line.
 set -u
 PL="$1"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
-check_total() {  # scene algo x y
+check_total() {  # scene algo x y [render flags]
     local scene="$1" algo="$2" x="$3" y="$4" n=8
-    "$PL" render --scene "$scene" --algo "$algo" --size 24x24 --seed 5 --spp $n --quiet --out "$tmp/r.pfm" || { echo "FAIL: render"; fail=1; return; }
-    "$PL" pixel --scene "$scene" --algo "$algo" --size 24x24 --seed 5 --pixel "$x,$y" --samples $n --json > "$tmp/p.json" || { echo "FAIL: pixel"; fail=1; return; }
+    shift 4
+    "$PL" render --scene "$scene" --algo "$algo" --size 24x24 --seed 5 --spp $n "$@" --quiet --out "$tmp/r.pfm" || { echo "FAIL: render"; fail=1; return; }
+    "$PL" pixel --scene "$scene" --algo "$algo" --size 24x24 --seed 5 --pixel "$x,$y" --samples $n "$@" --json > "$tmp/p.json" || { echo "FAIL: pixel"; fail=1; return; }
     if python3 - "$tmp/r.pfm" "$tmp/p.json" "$x" "$y" <<'PY'
 import json, struct, sys
 pfm, js, x, y = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
@@ -32,6 +34,13 @@ check_total cornell-smallvcm bpt 2 8
 check_total cornell-smallvcm lt 2 8
 check_total caustic bpt 15 13
 check_total caustic lt 15 13
+# Vertex merging: each iteration stores its light subpaths first, as the render does.
+check_total cornell-smallvcm vcm 2 8 --radius 0.1
+check_total cornell-smallvcm bpm 2 8 --radius 0.1
+check_total cornell-smallvcm ppm 2 8 --radius 0.1
+"$PL" pixel --scene cornell-smallvcm --algo vcm --radius 0.1 --size 24x24 --seed 5 --pixel 2,8 --samples 8 --json > "$tmp/p.json"
+if python3 -c "import json,sys; d=json.load(open(sys.argv[1])); m=[t for t in d['techniques'] if t['merge'] and t['count'] > 0]; sys.exit(0 if len(m) >= 3 and all(t['s'] == -1 and t['t'] == t['k'] + 2 for t in m) else 1)" "$tmp/p.json"
+then echo "ok: vcm pixel lists its merging cells"; else echo "FAIL: vcm pixel merging cells"; fail=1; fi
 
 # The largest contribution, replayed by `pathlab inspect` at its source pixel and sample.
 "$PL" pixel --scene cornell-smallvcm --size 24x24 --seed 5 --pixel 2,8 --samples 16 --json > "$tmp/p.json"
@@ -57,6 +66,14 @@ out=$("$PL" inspect --scene cornell-smallvcm --size 24x24 --seed 5 --pixel 2,8 -
 if echo "$out" | head -1 | grep -q "(2,1) contributes to pixel 2,8 in sample" && echo "$out" | grep "s=2,t=1" | grep -q "pixel 2,8"; then
     echo "ok: inspect --find 2,1 finds a splat landing in 2,8"
 else echo "FAIL: inspect --find: $out"; fail=1; fi
+
+# --find mN: the found sample's record holds a merge of length N with a non-zero w f/p.
+out=$("$PL" inspect --scene cornell-smallvcm --algo vcm --radius 0.1 --size 24x24 --seed 5 --pixel 2,8 --find m3)
+sample=$(echo "$out" | head -1 | sed -n 's/^m3 contributes to pixel 2,8 in sample \([0-9]*\) of pixel 2,8:$/\1/p')
+if [ -n "$sample" ] && "$PL" inspect --scene cornell-smallvcm --algo vcm --radius 0.1 --size 24x24 --seed 5 --pixel 2,8 --sample "$sample" --json |
+    python3 -c "import json,sys; d=json.load(sys.stdin); sys.exit(0 if any(m['k'] == 3 and sum(m['weighted']) > 0 for m in d['merges']) else 1)"
+then echo "ok: inspect --find m3 finds a sample with a merge of length 3 (sample $sample)"
+else echo "FAIL: inspect --find m3: $out" | head -3; fail=1; fi
 
 # Bad input: one line, non-zero exit.
 bad() {

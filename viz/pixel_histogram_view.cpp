@@ -16,8 +16,6 @@ std::string format(const char* fmt, double v) {
     return buf;
 }
 
-std::string stName(const Technique& st) { return "(" + std::to_string(st.s) + "," + std::to_string(st.t) + ")"; }
-
 const TechniqueStatistics* statsOf(const PixelStudy& p, const Technique& st) {
     for (const TechniqueStatistics& t : p.statistics.techniques)
         if (t.st == st) return &t;
@@ -94,8 +92,8 @@ void drawPixelHistogram(Canvas& c, const Rect& area, const PixelStudy& p, int sc
         char buf[128];
         if (size_t(j) < h.techniques.size()) {
             const TechniqueStatistics* t = statsOf(p, h.techniques[size_t(j)]);
-            std::snprintf(buf, sizeof buf, "%-7s %9.4g %9.3g %5.1f%%", stName(t->st).c_str(), t->value, t->variance,
-                          100.0 * t->share);
+            std::snprintf(buf, sizeof buf, "%-7s %9.4g %9.3g %5.1f%%", techniqueLabel(t->st).c_str(), t->value,
+                          t->variance, 100.0 * t->share);
         } else {
             std::snprintf(buf, sizeof buf, "%-7s %9.4g %9s %5.1f%%", "other", otherValue, "", 100.0 * otherShare);
         }
@@ -106,7 +104,7 @@ void drawPixelHistogram(Canvas& c, const Rect& area, const PixelStudy& p, int sc
     for (size_t i = 0; i < l.sampleRows.size(); ++i) {
         const RegionContribution& r = p.samples.contributions[size_t(s.largest[i])];
         char buf[160];
-        std::snprintf(buf, sizeof buf, "%-7s %9.4g  sample %llu of %d,%d", stName(r.c.st).c_str(),
+        std::snprintf(buf, sizeof buf, "%-7s %9.4g  sample %llu of %d,%d", techniqueLabel(r.c.technique()).c_str(),
                       contributionValue(r.c.weighted), (unsigned long long)r.sample, r.sourceX, r.sourceY);
         c.text(l.sampleRows[i].x0, l.sampleRows[i].y0, buf, scale, kInk);
     }
@@ -120,7 +118,7 @@ int largestInBin(const PixelStudy& p, int bin, int layer) {
     for (size_t i = 0; i < p.samples.contributions.size(); ++i) {
         const Contribution& c = p.samples.contributions[i].c;
         const double v = contributionValue(c.weighted);
-        if (h.layerOf(c.st) == layer && h.binOf(v) == bin && v > bestValue) {
+        if (h.layerOf(c.technique()) == layer && h.binOf(v) == bin && v > bestValue) {
             best = int(i);
             bestValue = v;
         }

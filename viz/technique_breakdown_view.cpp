@@ -95,7 +95,7 @@ void drawTechniqueBreakdown(Canvas& c, const Rect& area, const TechniqueBreakdow
             c.line({cx - hw, y1}, {cx + hw, y1}, 1.5f, errorBarColour());
         }
         const auto& st = b.rows[size_t(r)].st;
-        const std::string name = std::to_string(st.s) + "," + std::to_string(st.t);
+        const std::string name = techniqueLabel(st);
         if (Canvas::textWidth(name, scale) < l.groupWidth() + 2)
             for (const Rect* axes : {&l.weightedAxes, &l.unweightedAxes})
                 c.text(cx - Canvas::textWidth(name, scale) / 2, axes->y1 + 2.f * scale, name, scale, kDim);
