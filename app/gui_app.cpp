@@ -622,7 +622,7 @@ void drawInspectorTables(viz::Canvas& c, const InspectorLayout& l, const PathRec
     y += lineH * 0.5f;
     c.text(10.f, y, title, scale, text);
     y += lineH;
-    y += viz::drawTable(c, 10.f, y, l.merges, scale) + lineH * 0.5f;
+    y += viz::drawTable(c, 10.f, y, l.merges, scale, rv.currentMerge) + lineH * 0.5f;
     c.text(10.f, y, "merged paths' densities (connections p_j, merges p_merge(j))", scale, text);
     y += lineH;
     for (const MergeRecord& m : record.merges) {

@@ -99,7 +99,7 @@ private:
     void sceneControls();
     void renderControls();
     bool renderMergeControls(RenderSettings& s);
-    void mergeTable();
+    void mergeTable(const viz::PathReveal& rv);
     void mergeCellHover(const TechniquePlan& plan, int k, bool checkbox);
     void runControls();
     void displayControls();

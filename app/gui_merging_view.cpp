@@ -38,7 +38,8 @@ void GuiApp::requestMergingViews(const SessionSnapshot& s) {
         q.emplace();
         q->sample = st_.sample;
         mergePoints(*record_, st_.settings, *q, normals, index);
-        const int selected = viz::revealSteps(*record_, steps_, st_.step).currentEye;
+        const viz::PathReveal rv = viz::revealSteps(*record_, steps_, st_.step);
+        const int selected = rv.currentMerge >= 0 ? record_->merges[size_t(rv.currentMerge)].t - 1 : rv.currentEye;
         if (selected >= 0) {
             const auto it = std::find(index.begin(), index.end(), selected);
             only = it == index.end() ? int(index.size()) : int(it - index.begin());  // past the end: none

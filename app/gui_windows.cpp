@@ -766,7 +766,7 @@ void GuiApp::inspectorWindow() {
     ImGui::Text("pixel sum (t >= 2): (%.5g %.5g %.5g)", record_->pixelSum.x, record_->pixelSum.y, record_->pixelSum.z);
     if (!record_->merges.empty()) {  // PPM, BPM, VCM: every merge at every eye vertex
         ImGui::Text("merges (r = %.5g; hover a merge for its densities)", record_->mergeRadius);
-        mergeTable();
+        mergeTable(rv);
         ImGui::Text("merge sum: (%.5g %.5g %.5g)", record_->mergeSum.x, record_->mergeSum.y, record_->mergeSum.z);
     }
     ImGui::End();
@@ -865,8 +865,9 @@ void GuiApp::inspectorTable(const char* id, const viz::TextTable& t, bool techni
     ImGui::EndTable();
 }
 
-// The merges of the inspected sample; hovering a row shows the merged path's densities.
-void GuiApp::mergeTable() {
+// The merges of the inspected sample, those not yet revealed dimmed, the one
+// just revealed highlighted; hovering a row shows the merged path's densities.
+void GuiApp::mergeTable(const viz::PathReveal& rv) {
     const viz::TextTable t = viz::mergeTable(*record_);
     ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit |
                             ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY;
@@ -876,10 +877,15 @@ void GuiApp::mergeTable() {
     for (auto& h : t.header) ImGui::TableSetupColumn(h.c_str());
     ImGui::TableHeadersRow();
     for (size_t r = 0; r < t.rows.size(); ++r) {
+        const bool shown = r < rv.merge.size() && rv.merge[r];
         ImGui::TableNextRow();
+        if (rv.currentMerge == int(r)) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(110, 95, 30, 255));
         for (size_t c = 0; c < t.rows[r].size(); ++c) {
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(t.rows[r][c].c_str());
+            if (shown)
+                ImGui::TextUnformatted(t.rows[r][c].c_str());
+            else
+                ImGui::TextColored(kDimColour, "%s", t.rows[r][c].c_str());
             if (c == 0 && ImGui::IsItemHovered())
                 ImGui::SetTooltip("%s", viz::mergeDensityList(record_->merges[r]).c_str());
         }

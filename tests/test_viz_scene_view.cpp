@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include "renderer/bpt.h"
+#include "renderer/sample_replay.h"
 #include "scenes/scene_library.h"
 #include "viz/canvas.h"
 #include "viz/colormap.h"
@@ -241,4 +242,41 @@ TEST(PathStepsTest, StepsFollowTheSamplingOrder) {
     EXPECT_TRUE(all.combination);
     // The texts carry the renderer's numbers.
     EXPECT_NE(steps.front().detail.find(formatNumber(rec.light[0].pdfFwd)), std::string::npos);
+}
+
+// Under VCM every merge is a step of its own, after the connections and in
+// the render's order, with the render's numbers; stepping reveals one merge at a time.
+TEST(PathStepsTest, MergesAreStepsWithTheRendersNumbers) {
+    Scene scene = scenes::loadScene("cornell-smallvcm-diffuse", 16, 16);
+    RenderSettings s;
+    s.algorithm = Algorithm::VCM;
+    s.maxLength = 5;
+    s.mergeRadius = 0.2;
+    SampleReplay replay(scene, s, 1);
+    PathRecord rec;
+    for (uint64_t i = 0; i < 64 && rec.merges.size() < 2; ++i) replay.record(8, 10, i, rec);
+    ASSERT_GE(rec.merges.size(), 2u);
+    const std::vector<PathStep> steps = pathSteps(rec);
+    ASSERT_EQ(steps.size(), rec.light.size() + rec.eye.size() + rec.techniques.size() + rec.merges.size() + 1);
+    const size_t first = steps.size() - 1 - rec.merges.size();
+    for (size_t i = 0; i < first; ++i) EXPECT_NE(steps[i].kind, StepKind::Merge);
+    for (size_t j = 0; j < rec.merges.size(); ++j) {
+        const PathStep& step = steps[first + j];
+        const MergeRecord& m = rec.merges[j];
+        ASSERT_EQ(step.kind, StepKind::Merge);
+        EXPECT_EQ(step.index, int(j));
+        EXPECT_NE(step.title.find(m.eyeVertex), std::string::npos) << step.title;
+        for (double v : {m.weight, m.kernel, m.distance})
+            EXPECT_NE(step.detail.find(formatNumber(v)), std::string::npos) << step.detail;
+        EXPECT_NE(step.detail.find(formatRgb(m.weighted)), std::string::npos) << step.detail;
+        const PathReveal r = revealSteps(rec, steps, int(first + j));
+        EXPECT_EQ(r.currentMerge, int(j));
+        EXPECT_EQ(r.currentTechnique, -1);
+        for (size_t q = 0; q < rec.merges.size(); ++q) EXPECT_EQ(r.merge[q], q <= j);
+        EXPECT_FALSE(r.combination);
+    }
+    EXPECT_EQ(steps.back().kind, StepKind::Combination);
+    EXPECT_NE(steps.back().detail.find(formatRgb(rec.mergeSum)), std::string::npos) << steps.back().detail;
+    const PathReveal before = revealSteps(rec, steps, int(first) - 1);
+    EXPECT_EQ(std::count(before.merge.begin(), before.merge.end(), true), 0);
 }

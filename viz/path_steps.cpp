@@ -37,6 +37,18 @@ std::string techniqueTitle(const TechniqueRecord& t) {
     return name + ": connect y" + std::to_string(s - 1) + " - z" + std::to_string(tt - 1);
 }
 
+std::string mergeTitle(const MergeRecord& m) {
+    return "merge (s=" + std::to_string(m.s) + ",t=" + std::to_string(m.t) + ") k=" + std::to_string(m.k) + ": y" +
+           std::to_string(m.s - 1) + " of pixel " + std::to_string(m.lightPixelX) + "," +
+           std::to_string(m.lightPixelY) + "'s light subpath within r of " + m.eyeVertex;
+}
+
+std::string mergeDetail(const MergeRecord& m) {
+    return "distance " + formatNumber(m.distance) + " < r " + formatNumber(m.radius) + ", kernel 1/(pi r^2 N_L) " +
+           formatNumber(m.kernel) + ", f/p " + formatRgb(m.unweighted) + ", w " + formatNumber(m.weight) + ", w f/p " +
+           formatRgb(m.weighted);
+}
+
 std::string techniqueDetail(const TechniqueRecord& t) {
     std::string d = std::string(t.visible ? "visible" : "BLOCKED") + ", G " + formatNumber(t.G) + ", f/p " +
                     formatRgb(t.unweighted) + ", w " + formatNumber(t.weight) + ", w f/p " + formatRgb(t.weighted) +
@@ -79,14 +91,17 @@ std::vector<PathStep> pathSteps(const PathRecord& rec) {
         if (t.st.s >= 1 && t.st.t >= 1)
             steps.push_back({StepKind::Technique, j, techniqueTitle(t), techniqueDetail(t)});
     }
+    for (int j = 0; j < int(rec.merges.size()); ++j)
+        steps.push_back({StepKind::Merge, j, mergeTitle(rec.merges[size_t(j)]), mergeDetail(rec.merges[size_t(j)])});
     int splats = 0;
     for (const TechniqueRecord& t : rec.techniques)
         if (t.st.t <= 1 && !isBlack(t.weighted)) ++splats;
+    const bool merged = !rec.merges.empty();
     steps.push_back({StepKind::Combination, 0,
                      "combination: pixel " + std::to_string(rec.pixelX) + "," + std::to_string(rec.pixelY) +
-                         " receives the sum of w f/p over the t >= 2 techniques",
-                     "sum " + formatRgb(rec.pixelSum) + "; " + std::to_string(splats) +
-                         " non-zero t <= 1 splats go to the pixels they hit"});
+                         " receives the sum of w f/p over the t >= 2 techniques" + (merged ? " and the merges" : ""),
+                     "sum " + formatRgb(rec.pixelSum) + (merged ? ", merges " + formatRgb(rec.mergeSum) : "") + "; " +
+                         std::to_string(splats) + " non-zero t <= 1 splats go to the pixels they hit"});
     return steps;
 }
 
@@ -95,6 +110,7 @@ PathReveal revealSteps(const PathRecord& rec, const std::vector<PathStep>& steps
     r.light.assign(rec.light.size(), false);
     r.eye.assign(rec.eye.size(), false);
     r.technique.assign(rec.techniques.size(), false);
+    r.merge.assign(rec.merges.size(), false);
     const int last = (upTo < 0 || upTo >= int(steps.size())) ? int(steps.size()) - 1 : upTo;
     for (int i = 0; i <= last; ++i) {
         const PathStep& s = steps[size_t(i)];
@@ -102,6 +118,7 @@ PathReveal revealSteps(const PathRecord& rec, const std::vector<PathStep>& steps
         case StepKind::LightVertex: r.light[size_t(s.index)] = true; break;
         case StepKind::EyeVertex: r.eye[size_t(s.index)] = true; break;
         case StepKind::Technique: r.technique[size_t(s.index)] = true; break;
+        case StepKind::Merge: r.merge[size_t(s.index)] = true; break;
         case StepKind::Combination: r.combination = true; break;
         }
     }
@@ -109,6 +126,7 @@ PathReveal revealSteps(const PathRecord& rec, const std::vector<PathStep>& steps
     if (last >= 0) {
         const PathStep& s = steps[size_t(last)];
         if (s.kind == StepKind::Technique) r.currentTechnique = s.index;
+        if (s.kind == StepKind::Merge) r.currentMerge = s.index;
         if (s.kind == StepKind::LightVertex) r.currentLight = s.index;
         if (s.kind == StepKind::EyeVertex) r.currentEye = s.index;
     }

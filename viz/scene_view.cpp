@@ -208,12 +208,17 @@ ProjectedPath SceneView::draw(Canvas& canvas, const Rect& area, int fbHeight, co
             }
     }
     // Merges (PPM, BPM, VCM): each merged light subpath from the store, thin and
-    // dashed, and the merge of y_{s-1} with z_{t-1} coloured by the MIS weight.
-    for (const MergeRecord& m : rec->merges) {
-        if (!eyeOn(size_t(m.t - 1)) || m.t - 1 >= int(rec->eye.size())) continue;
+    // dashed, and the merge of y_{s-1} with z_{t-1} coloured by the MIS weight;
+    // stepping through the sample, the merge just revealed drawn highlighted.
+    for (size_t j = 0; j < rec->merges.size(); ++j) {
+        const MergeRecord& m = rec->merges[j];
+        const bool on = !rv || (j < rv->merge.size() && rv->merge[j]);
+        if (!on || m.t - 1 >= int(rec->eye.size())) continue;
+        const bool hi = rv && rv->currentMerge == int(j);
         for (size_t i = 1; i < m.light.size(); ++i)
-            seg(m.light[i - 1].p, m.light[i].p, 1.5f, kMergePathColour, true, false);
-        seg(m.position, rec->eye[size_t(m.t - 1)].p, 4.f, weightColour(m.weight), false, true);
+            seg(m.light[i - 1].p, m.light[i].p, hi ? 3.f : 1.5f, kMergePathColour, true, false);
+        if (hi) seg(m.position, rec->eye[size_t(m.t - 1)].p, 10.f, kWhite, false, false);
+        seg(m.position, rec->eye[size_t(m.t - 1)].p, hi ? 6.f : 4.f, weightColour(m.weight), false, true);
         if (auto p = project(vp, area, m.position)) {
             canvas.disc(*p, 4.5f, kOutline);
             canvas.disc(*p, 3.f, kMergePathColour);
