@@ -22,7 +22,9 @@ nlohmann::json rgb(const Rgb& c) { return {c.x, c.y, c.z}; }
 nlohmann::json contributionJson(const RegionContribution& r) {
     return {{"s", r.c.st.s},
             {"t", r.c.st.t},
-            {"merge", r.c.merge},
+            {"merge", r.c.merge},  // a merge of y_{s-1} and z_{t-1}: length k = s + t - 2
+            {"k", r.c.technique().k()},
+            {"label", techniqueLabel(r.c.technique())},
             {"sample", r.sample},
             {"source", {r.sourceX, r.sourceY}},
             {"pixel", {r.c.x, r.c.y}},

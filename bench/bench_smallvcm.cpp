@@ -215,6 +215,11 @@ Image loadReference(const Options& o) {
     std::printf("reference: SmallVCM %s, %d iterations ...\n", o.referenceAlgorithm.c_str(), o.referenceIterations);
     std::fflush(stdout);
     runSmallVcm(o.smallvcm, o.referenceAlgorithm, o.referenceIterations, 0, out);
+    if (!o.imageDir.empty()) {  // kept for the next run's --reference
+        std::filesystem::copy_file(out, o.imageDir + "/equal-time-reference.hdr",
+                                   std::filesystem::copy_options::overwrite_existing);
+        std::printf("reference kept: %s/equal-time-reference.hdr (--reference for the next run)\n", o.imageDir.c_str());
+    }
     return readImage(out);
 }
 
@@ -289,7 +294,9 @@ int main(int argc, char** argv) {
     cli.add_option(
         "--equal-time", o.equalTime,
         "instead of the throughput table: the relMSE of both BPTs after this many seconds (needs --smallvcm)");
-    cli.add_option("--images", o.imageDir, "equal time: write both images and the reference as PNG here");
+    cli.add_option("--images", o.imageDir,
+                   "equal time: write both images and the reference as PNG here (created; SmallVCM's reference "
+                   "also as HDR)");
     cli.add_option("--sampler", o.sampler, "equal time: PathLab's sampler (SmallVCM's is independent)")
         ->check(CLI::IsMember({"independent", "sobol"}))
         ->capture_default_str();
@@ -312,6 +319,12 @@ int main(int argc, char** argv) {
         if (std::string e = checkSmallVcmBinary(o.smallvcm); !e.empty()) return fail(e);
     } else if (o.equalTime > 0 || o.vcm) {
         return fail("--equal-time and --vcm run SmallVCM: give --smallvcm PATH");
+    }
+    if (!o.imageDir.empty()) {  // before minutes of rendering, not after
+        std::error_code ec;
+        std::filesystem::create_directories(o.imageDir, ec);
+        if (!std::filesystem::is_directory(o.imageDir, ec))
+            return fail("--images " + o.imageDir + ": cannot create the directory");
     }
     Image reference;
     if (!o.reference.empty()) {
