@@ -794,16 +794,14 @@ void GuiApp::inspectorControls() {
         ++st_.sample;
         st_.step = -1;
     }
-    // "A sample with a non-zero contribution of technique (s,t)".
+    // "A sample with a non-zero contribution of technique (s,t)", or of a merge of length k (mk).
     TechniquePlan plan = uiPlan();
-    std::string current = "(" + std::to_string(findTechnique_.s) + "," + std::to_string(findTechnique_.t) + ")";
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4.5f);
-    if (ImGui::BeginCombo("##find", current.c_str())) {
-        for (const TechniqueInfo& i : plan.all())
-            if (i.possible && i.enabled) {
-                std::string n = "(" + std::to_string(i.st.s) + "," + std::to_string(i.st.t) + ")";
-                if (ImGui::Selectable(n.c_str(), i.st == findTechnique_)) findTechnique_ = i.st;
-            }
+    if (ImGui::BeginCombo("##find", techniqueLabel(findTechnique_).c_str())) {
+        for (int slot = 0; slot < plan.slotCount(); ++slot) {
+            const Technique& st = plan.slotTechnique(slot);
+            if (ImGui::Selectable(techniqueLabel(st).c_str(), st == findTechnique_)) findTechnique_ = st;
+        }
         ImGui::EndCombo();
     }
     ImGui::SameLine();
