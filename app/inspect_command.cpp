@@ -89,7 +89,7 @@ Technique parseTechnique(const std::string& text) {
 
 int findAndInspect(const RenderOptions& o, int px, int py, const Technique& st, uint64_t first, int samples,
                    bool json) {
-    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr});
+    Scene scene = scenes::loadScene(o.scene, {o.width, o.height, o.camera, nullptr, !o.noDefaultLight});
     if (px < 0 || py < 0 || px >= scene.camera.width() || py >= scene.camera.height())
         throw std::runtime_error("pixel " + std::to_string(px) + "," + std::to_string(py) + " is outside the " +
                                  std::to_string(scene.camera.width()) + "x" + std::to_string(scene.camera.height()) +

@@ -47,6 +47,7 @@ expect 2 "index-out-of-range.gltf: mesh 0 primitive 0: index 7" -- render --scen
 expect 2 "missing-buffer.gltf: File not found" -- render --scene "$corpus/missing-buffer.gltf" --spp 1
 expect 2 "no-light.gltf: the scene has no light" -- render --scene "$corpus/no-light.gltf" --spp 1 --no-default-light
 expect 2 "no-light.gltf: the scene has no light" -- inspect --scene "$corpus/no-light.gltf" --pixel 0,0 --no-default-light
+expect 2 "no-light.gltf: the scene has no light" -- inspect --scene "$corpus/no-light.gltf" --pixel 0,0 --find 1,2 --no-default-light
 expect 2 "no camera named 'nope'" -- render --scene cornell --camera nope --spp 1
 expect 2 "applies to glTF scenes only" -- render --scene furnace --camera x --spp 1
 # Error against time and the stress suite.
