@@ -20,6 +20,7 @@
 #include <memory>
 #include <tuple>
 #include <unistd.h>
+#include "parse_values.h"
 #include "analysis/analytic_reference.h"
 #include "analysis/convergence.h"
 #include "analysis/reference_file.h"
@@ -391,7 +392,8 @@ Subcommand addConvergeCommand(CLI::App& cli) {
         ->check(CLI::Range(1, 40))
         ->capture_default_str();
     converge->add_option("--out", c.outDir, "output directory: convergence.csv, convergence.png, equal_time.png")
-        ->required();
+        ->required()
+        ->check(outputPath());
     converge->add_option("--max-length", o.settings.maxLength, "maximum path length k (segments)")
         ->check(CLI::Range(1, 100000))
         ->capture_default_str();

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <unistd.h>
+#include "parse_values.h"
 #include "analysis/analytic_reference.h"
 #include "analysis/reference_file.h"
 #include "convergence_commands.h"
@@ -188,7 +189,8 @@ Subcommand addReferenceCommand(CLI::App& cli) {
         ->check(CLI::Range(1, 1 << 30))
         ->excludes(time);
     reference->add_option("--out", r.out, "reference image (.exr); REF.json next to it says how it was made")
-        ->required();
+        ->required()
+        ->check(outputPath());
     reference->add_option("--threads", r.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
     reference->add_flag("--per-length", o->reference.perLength,
                         "also REF_k<k>.exr: the part of each path length (per-technique errors)");

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include "parse_values.h"
 #include "io/image_file.h"
 #include "commands.h"
 #include "render_flags.h"
@@ -114,9 +115,10 @@ Subcommand addRenderCommand(CLI::App& cli) {
         ->check(CLI::PositiveNumber)
         ->excludes(sppOpt);
     render->add_option("--threads", o.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
-    render->add_option("--out", o.out, "image file (.exr .pfm .hdr .png)");
-    render->add_option("--technique-images", o.techniqueImages, "directory for the per-(s,t) images");
-    render->add_option("--stats", o.stats, "statistics JSON file");
+    render->add_option("--out", o.out, "image file (.exr .pfm .hdr .png)")->check(outputPath());
+    render->add_option("--technique-images", o.techniqueImages, "directory for the per-(s,t) images")
+        ->check(outputPath());
+    render->add_option("--stats", o.stats, "statistics JSON file")->check(outputPath());
     render->add_flag("--quiet", o.quiet, "print nothing but errors");
     return {render, [flags] { return renderCommand(resolveRenderFlags(*flags)); }};
 }

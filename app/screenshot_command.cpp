@@ -156,7 +156,7 @@ Subcommand addScreenshotCommand(CLI::App& cli) {
     shot->add_option("--spp", s.spp, "samples per pixel to render first")
         ->check(CLI::Range(1, 1 << 20))
         ->capture_default_str();
-    shot->add_option("--out", s.out, "PNG file")->required();
+    shot->add_option("--out", s.out, "PNG file")->required()->check(outputPath());
     shot->add_option("--threads", s.threads, "render threads (0 = all cores)")->check(CLI::Range(0, 1024));
     shot->add_option("--panel-size", cl->panelSize, "WxH of the window / scene panel");
     shot->add_option("--exposure", cl->exposure, "exposure in stops");

@@ -18,6 +18,8 @@ tmp=$(mktemp -d)
 expect 2 "unknown scene" -- render --scene no-such-scene --spp 1
 expect 2 "algo" -- render --algo foo
 expect 2 "mis" -- render --mis nope
+expect 2 "\-\-stats: expected a file name, got .\-\-quiet." -- render --scene cornell --spp 1 --stats --quiet
+expect 2 "\-\-out: expected a file name, got .\-x." -- screenshot --scene cornell --out -x
 expect 2 "size" -- render --size 12by3
 expect 2 "technique" -- render --techniques s0x --scene furnace
 # Merge masks: lengths 2 .. K, a number after m.
