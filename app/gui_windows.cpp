@@ -830,28 +830,43 @@ void GuiApp::inspectorSteps() {
     }
 }
 
-// The rows revealed so far in full, the others dimmed; hovering a technique's
-// (s,t) shows its competing densities and highlights it everywhere.
-void GuiApp::inspectorTable(const char* id, const viz::TextTable& t, bool techniques, const viz::PathReveal& rv) {
+namespace {
+constexpr ImU32 kRowHighlight = IM_COL32(110, 95, 30, 255);
+
+// A scrolling table of the inspector with its header row; false when ImGui skips it.
+bool beginInspectorTable(const char* id, const viz::TextTable& t) {
     ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit |
                             ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY;
     float height = std::min(ImGui::GetTextLineHeightWithSpacing() * float(t.rows.size() + 2), 260.f);
-    if (!ImGui::BeginTable(id, int(t.header.size()), flags, ImVec2(0, height))) return;
+    if (!ImGui::BeginTable(id, int(t.header.size()), flags, ImVec2(0, height))) return false;
     ImGui::TableSetupScrollFreeze(1, 1);
     for (auto& h : t.header) ImGui::TableSetupColumn(h.c_str());
     ImGui::TableHeadersRow();
+    return true;
+}
+
+// One cell in the next column: the renderer's text, dimmed while its step is not yet revealed.
+void inspectorCell(const std::string& text, bool shown) {
+    ImGui::TableNextColumn();
+    if (shown)
+        ImGui::TextUnformatted(text.c_str());
+    else
+        ImGui::TextColored(kDimColour, "%s", text.c_str());
+}
+}  // namespace
+
+// The rows revealed so far in full, the others dimmed; hovering a technique's
+// (s,t) shows its competing densities and highlights it everywhere.
+void GuiApp::inspectorTable(const char* id, const viz::TextTable& t, bool techniques, const viz::PathReveal& rv) {
+    if (!beginInspectorTable(id, t)) return;
     for (size_t r = 0; r < t.rows.size(); ++r) {
         bool shown = techniques ? rv.technique[r]
                                 : (r < record_->light.size() ? rv.light[r] : rv.eye[r - record_->light.size()]);
         ImGui::TableNextRow();
         if (techniques && hovered_ && record_->techniques[r].st == *hovered_)
-            ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(110, 95, 30, 255));
+            ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, kRowHighlight);
         for (size_t c = 0; c < t.rows[r].size(); ++c) {
-            ImGui::TableNextColumn();
-            if (shown)
-                ImGui::TextUnformatted(t.rows[r][c].c_str());
-            else
-                ImGui::TextColored(kDimColour, "%s", t.rows[r][c].c_str());
+            inspectorCell(t.rows[r][c], shown);
             if (techniques && c == 0 && ImGui::IsItemHovered()) {
                 nextHovered_ = record_->techniques[r].st;
                 ImGui::SetTooltip("competing densities p_j:\n%s", viz::densityList(record_->techniques[r]).c_str());
@@ -867,23 +882,13 @@ void GuiApp::inspectorTable(const char* id, const viz::TextTable& t, bool techni
 // just revealed highlighted; hovering a row shows the merged path's densities.
 void GuiApp::mergeTable(const viz::PathReveal& rv) {
     const viz::TextTable t = viz::mergeTable(*record_);
-    ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit |
-                            ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY;
-    float height = std::min(ImGui::GetTextLineHeightWithSpacing() * float(t.rows.size() + 2), 260.f);
-    if (!ImGui::BeginTable("merges", int(t.header.size()), flags, ImVec2(0, height))) return;
-    ImGui::TableSetupScrollFreeze(1, 1);
-    for (auto& h : t.header) ImGui::TableSetupColumn(h.c_str());
-    ImGui::TableHeadersRow();
+    if (!beginInspectorTable("merges", t)) return;
     for (size_t r = 0; r < t.rows.size(); ++r) {
         const bool shown = r < rv.merge.size() && rv.merge[r];
         ImGui::TableNextRow();
-        if (rv.currentMerge == int(r)) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(110, 95, 30, 255));
+        if (rv.currentMerge == int(r)) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, kRowHighlight);
         for (size_t c = 0; c < t.rows[r].size(); ++c) {
-            ImGui::TableNextColumn();
-            if (shown)
-                ImGui::TextUnformatted(t.rows[r][c].c_str());
-            else
-                ImGui::TextColored(kDimColour, "%s", t.rows[r][c].c_str());
+            inspectorCell(t.rows[r][c], shown);
             if (c == 0 && ImGui::IsItemHovered())
                 ImGui::SetTooltip("%s", viz::mergeDensityList(record_->merges[r]).c_str());
         }
