@@ -8,6 +8,8 @@
 //  - unbiased: independent scrambles (seeds) are independent replicates of
 //    the same randomised QMC estimator, so their mean is tested against the
 //    furnace's closed form in standard errors of the replicates;
+//  - fast and the same: the scrambles the sampler runs (in the bit-reversed
+//    domain, dimension 1 from byte tables) give the definitions' bits;
 //  - useful: on direct light, the replicates' variance falls well below the
 //    independent sampler's at the same number of samples.
 #include <gtest/gtest.h>
@@ -63,6 +65,23 @@ TEST(Sampler, IndependentIsTheCounterStream) {
             }
         }
     }
+}
+
+TEST(Sampler, SobolFastScramblesAreTheDefinitions) {
+    CounterRng rng(7, 0, 0, Stream::Eye);
+    int tableWrong = 0, pointWrong = 0, pairWrong = 0;
+    for (uint32_t n = 0; n < (1u << 16); ++n) {
+        // Small indices (the samples of a render) and arbitrary 32-bit ones.
+        const uint32_t index = n < 4096 ? n : uint32_t(rng.nextU64()), seed = uint32_t(rng.nextU64());
+        tableWrong += sobol::sobolDimension1Reversed(index) != sobol::reverseBits(sobol::sobolDimension1(index));
+        const uint32_t reversed = sobol::reverseBits(index);
+        pointWrong += sobol::point(reversed, seed) != sobol::pointByDefinition(index, seed);
+        const Vec2 fast = sobol::pair(reversed, seed), slow = sobol::pairByDefinition(index, seed);
+        pairWrong += fast.x != slow.x || fast.y != slow.y;
+    }
+    EXPECT_EQ(tableWrong, 0);
+    EXPECT_EQ(pointWrong, 0);
+    EXPECT_EQ(pairWrong, 0);
 }
 
 TEST(Sampler, SobolPairsAreZeroTwoSequences) {

@@ -93,7 +93,7 @@ TEST(SphereIntersect, NearestAndBlocksFollowTheRoots) {
     const Sphere& s = kSpheres[1];
     int hits = 0;
     forRays(s, 30000, [&](const Vec3& o, const Vec3& d, int) {
-        double t0, t1;
+        double t0 = 0.0, t1 = 0.0;
         const bool roots = sphere::roots(s, glm::dvec3(o), glm::dvec3(d), t0, t1);
         const float tnear = 1e-5f;
         float tfar = 1e30f;
