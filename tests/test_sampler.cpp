@@ -9,7 +9,8 @@
 //    the same randomised QMC estimator, so their mean is tested against the
 //    furnace's closed form in standard errors of the replicates;
 //  - fast and the same: the scrambles the sampler runs (in the bit-reversed
-//    domain, dimension 1 from byte tables) give the definitions' bits;
+//    domain, dimension 1 from byte tables) give the definitions' bits (the
+//    Sampler's own bit-reversed index is covered by the net tests below);
 //  - useful: on direct light, the replicates' variance falls well below the
 //    independent sampler's at the same number of samples.
 #include <gtest/gtest.h>
@@ -75,10 +76,16 @@ TEST(Sampler, SobolFastScramblesAreTheDefinitions) {
         const uint32_t index = n < 4096 ? n : uint32_t(rng.nextU64()), seed = uint32_t(rng.nextU64());
         tableWrong += sobol::sobolDimension1Reversed(index) != sobol::reverseBits(sobol::sobolDimension1(index));
         const uint32_t reversed = sobol::reverseBits(index);
-        pointWrong += sobol::point(reversed, seed) != sobol::pointByDefinition(index, seed);
-        const Vec2 fast = sobol::pair(reversed, seed), slow = sobol::pairByDefinition(index, seed);
+        pointWrong += sobol::scrambled1D(reversed, seed) != sobol::pointByDefinition(index, seed);
+        const Vec2 fast = sobol::scrambled2D(reversed, seed), slow = sobol::pairByDefinition(index, seed);
         pairWrong += fast.x != slow.x || fast.y != slow.y;
     }
+    // Every table entry: an index with one non-zero byte.
+    for (uint32_t b = 0; b < 4; ++b)
+        for (uint32_t v = 1; v < 256; ++v) {
+            const uint32_t index = v << (8 * b);
+            tableWrong += sobol::sobolDimension1Reversed(index) != sobol::reverseBits(sobol::sobolDimension1(index));
+        }
     EXPECT_EQ(tableWrong, 0);
     EXPECT_EQ(pointWrong, 0);
     EXPECT_EQ(pairWrong, 0);
