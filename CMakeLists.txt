@@ -13,6 +13,9 @@ option(PATHLAB_TSAN "Build with ThreadSanitizer (scripts/test.sh: the render ses
 option(PATHLAB_GUI "Build the GLFW + Dear ImGui application and viz/" ON)
 option(PATHLAB_TESTS "Build the tests" ON)
 option(PATHLAB_BENCH "Build the benchmarks" ON)
+set(PATHLAB_PROFILE "off" CACHE STRING "Profile-guided optimisation of renderer/ (GCC): off | generate | use (scripts/build.sh)")
+set_property(CACHE PATHLAB_PROFILE PROPERTY STRINGS off generate use)
+set(PATHLAB_PROFILE_DIR "" CACHE PATH "PATHLAB_PROFILE: where the training run's .gcda files are written and read")
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -17,3 +17,27 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_
     target_compile_options(pathlab_renderer PRIVATE -Wno-restrict)
   endif()
 endif()
+# Profile-guided optimisation (GCC; scripts/build.sh): "generate" instruments the
+# library, a training render writes its branch and call counts to
+# PATHLAB_PROFILE_DIR, "use" compiles it again with them. The counts change only
+# code layout, inlining and unrolling, not the arithmetic: the same image bits
+# (tests/test_image_hashes). -fprofile-prefix-path names the files relative to
+# the build directory, so the two builds can live in different directories;
+# -fprofile-partial-training: what the training did not run is compiled as without profile.
+if(NOT PATHLAB_PROFILE STREQUAL "off" AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_TSAN)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR PATHLAB_PROFILE_DIR STREQUAL "")
+    message(FATAL_ERROR "PATHLAB_PROFILE=${PATHLAB_PROFILE} needs GCC and PATHLAB_PROFILE_DIR")
+  endif()
+  set(profile_paths -fprofile-dir=${PATHLAB_PROFILE_DIR} -fprofile-prefix-path=${CMAKE_BINARY_DIR})
+  if(PATHLAB_PROFILE STREQUAL "generate")
+    target_compile_options(pathlab_renderer PRIVATE -fprofile-generate -fprofile-update=prefer-atomic ${profile_paths})
+    target_link_options(pathlab_renderer INTERFACE -fprofile-generate)
+  elseif(PATHLAB_PROFILE STREQUAL "use")
+    # A source changed since the training: that file is compiled without profile (a warning, not an error);
+    # files the training program does not link (vertex_lobe.cpp, the GUI's) have no profile: no warning.
+    target_compile_options(pathlab_renderer PRIVATE -fprofile-use -fprofile-partial-training
+                           -Wno-error=coverage-mismatch -Wno-missing-profile ${profile_paths})
+  else()
+    message(FATAL_ERROR "PATHLAB_PROFILE must be off, generate or use, not '${PATHLAB_PROFILE}'")
+  endif()
+endif()

@@ -8,8 +8,9 @@ namespace pl {
 struct Scene::Embree {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
-    std::vector<int> geomKind;   // 0 mesh, 1 spheres
-    std::vector<int> geomIndex;  // index into meshes (kind 0)
+    std::vector<int> geomKind;                   // 0 mesh, 1 spheres
+    std::vector<int> geomIndex;                  // index into meshes (kind 0)
+    std::vector<std::vector<Vec3>> faceNormals;  // per mesh, per triangle: unit (b - a) x (c - a)
     // A few spheres are tested by intersect() and occluded() themselves, after
     // (before) the BVH: cheaper than Embree's user-geometry callbacks.
     bool directSpheres = false;
@@ -276,6 +277,13 @@ void Scene::buildBvh() {
                                    sizeof(glm::uvec3), m.triangles.size());
         attach(g, 0, int(mi));
     }
+    embree_->faceNormals.assign(meshes.size(), {});
+    for (size_t mi = 0; mi < meshes.size(); ++mi)
+        for (const glm::uvec3& tri : meshes[mi].triangles) {
+            const Vec3 &a = meshes[mi].positions[tri.x], &b = meshes[mi].positions[tri.y],
+                       &c = meshes[mi].positions[tri.z];
+            embree_->faceNormals[mi].push_back(glm::normalize(glm::cross(b - a, c - a)));
+        }
     embree_->directSpheres = !spheres.empty() && spheres.size() <= kDirectSpheres;
     if (embree_->directSpheres) {  // no Embree geometry: the id it would have
         embree_->sphereGeomId = unsigned(embree_->geomKind.size());
@@ -342,7 +350,7 @@ bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit&
     float u = rh.hit.u, v = rh.hit.v, w = 1.f - u - v;
     const Vec3 &a = m.positions[tri.x], &b = m.positions[tri.y], &c = m.positions[tri.z];
     hit.p = w * a + u * b + v * c;  // barycentric point: more accurate than o + t d
-    hit.ng = glm::normalize(glm::cross(b - a, c - a));
+    hit.ng = embree_->faceNormals[size_t(mi)][rh.hit.primID];
     if (!m.normals.empty()) {
         Vec3 ns = w * m.normals[tri.x] + u * m.normals[tri.y] + v * m.normals[tri.z];
         float len = glm::length(ns);

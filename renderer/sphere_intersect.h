@@ -29,7 +29,7 @@ inline bool roots(const Sphere& s, const glm::dvec3& o, const glm::dvec3& d, dou
 }
 
 // True only when roots() is false: the line's squared distance from the centre,
-// |oc|^2 - (oc.d)^2 / |d|^2, exceeds r^2 by more than `slack`. Its float error is a few
+// |oc|^2 - (oc.d)^2 / |d|^2, exceeds r^2 by more than `slack` (compared times |d|^2). Its float error is a few
 // ulps of |oc|^2 (cancellation); the on-sphere case of roots() needs it below
 // (r + 4e-7 m)^2 <= r^2 + 4e-7 (r^2 + m^2). A slack of 1e-5 (|oc|^2 + r^2 + m^2) covers
 // both with a wide margin. NaN (zero or non-finite directions) never rejects.
@@ -37,7 +37,7 @@ inline bool surelyMisses(const Sphere& s, const Vec3& o, const Vec3& d, float sl
     const Vec3 oc = o - s.center;
     const float a = glm::dot(d, d), b = glm::dot(oc, d), c2 = glm::dot(oc, oc), r2 = s.radius * s.radius;
     const float m = std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z), s.radius});
-    return c2 - b * b / a > r2 + slackScale * (c2 + r2 + m * m);
+    return c2 * a - b * b > (r2 + slackScale * (c2 + r2 + m * m)) * a;  // times a = |d|^2: no division
 }
 
 // The nearest root of the sphere in (tnear, tfar): shortens tfar to it.

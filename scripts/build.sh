@@ -1,7 +1,14 @@
 #!/usr/bin/env bash
-# Installs missing Debian packages and builds PathLab (Release) into build/.
+# Installs missing Debian packages and builds PathLab (Release) into build/,
+# renderer/ compiled with the profile of a short training render
+# (scripts/profile_training.sh; PATHLAB_PGO=0 builds without it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+profile=(-DPATHLAB_PROFILE=off)
+if [ "${PATHLAB_PGO:-1}" != 0 ]; then
+  bash scripts/profile_training.sh build-profile
+  profile=(-DPATHLAB_PROFILE=use -DPATHLAB_PROFILE_DIR="$(pwd -P)/build-profile/gcda")
+fi
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${profile[@]}" >/dev/null
 cmake --build build -j"$(nproc)"
