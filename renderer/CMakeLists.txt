@@ -37,6 +37,15 @@ if(NOT PATHLAB_PROFILE STREQUAL "off" AND CMAKE_BUILD_TYPE STREQUAL "Release" AN
     # files the training program does not link (vertex_lobe.cpp, the GUI's) have no profile: no warning.
     target_compile_options(pathlab_renderer PRIVATE -fprofile-use -fprofile-partial-training
                            -Wno-error=coverage-mismatch -Wno-missing-profile ${profile_paths})
+    # Each object is compiled again when its profile changes (scripts/profile_training.sh
+    # keeps the time of a file whose counts did not).
+    get_target_property(renderer_sources pathlab_renderer SOURCES)
+    foreach(src IN LISTS renderer_sources)
+      set(gcda "${PATHLAB_PROFILE_DIR}/renderer#CMakeFiles#pathlab_renderer.dir#${src}.gcda")
+      if(EXISTS "${gcda}")
+        set_property(SOURCE ${src} APPEND PROPERTY OBJECT_DEPENDS "${gcda}")
+      endif()
+    endforeach()
   else()
     message(FATAL_ERROR "PATHLAB_PROFILE must be off, generate or use, not '${PATHLAB_PROFILE}'")
   endif()

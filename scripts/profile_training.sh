@@ -3,7 +3,7 @@
 # instrumented `pathlab` in DIR (default build-profile) and renders the training
 # set with it. The renderer's branch and call counts go to DIR/gcda, which the
 # Release build in build/ reads (-DPATHLAB_PROFILE=use). It trains again only
-# when the instrumented program changed.
+# when the instrumented renderer library changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-build-profile}
@@ -12,16 +12,18 @@ dir=$(cd "$dir" && pwd -P)
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPATHLAB_GUI=OFF -DPATHLAB_TESTS=OFF \
     -DPATHLAB_BENCH=OFF -DPATHLAB_PROFILE=generate -DPATHLAB_PROFILE_DIR="$dir/gcda" >/dev/null
 cmake --build "$dir" -j"$(nproc)" --target pathlab
-stamp=$dir/gcda/trained
-if [ -f "$stamp" ] && [ "$stamp" -nt "$dir/pathlab" ]; then exit 0; fi
-rm -rf "$dir/gcda"
+stamp=$dir/trained
+if [ -f "$stamp" ] && [ "$stamp" -nt "$dir/renderer/libpathlab_renderer.a" ]; then exit 0; fi
+rm -rf "$dir/gcda-previous"
+if [ -d "$dir/gcda" ]; then mv "$dir/gcda" "$dir/gcda-previous"; fi
 mkdir -p "$dir/gcda" "$dir/training"
 # What the GUI and the benchmarks run most: BPT, PT, light tracing and VCM on the
-# default scene (diffuse, mirror, glass), a glossy scene, technique images, Sobol.
+# default scene (diffuse, mirror, glass), a glossy scene, technique images, Sobol;
+# one thread, so that the counts are the same every time.
 log=$dir/training/log.txt
 : >"$log"
 train() {
-  "$dir/pathlab" render --quiet --size 192x192 --out "$dir/training/image.pfm" "$@" 2>>"$log" ||
+  "$dir/pathlab" render --quiet --threads 1 --size 192x192 --out "$dir/training/image.pfm" "$@" 2>>"$log" ||
     { cat "$log" >&2; echo "pathlab: the profile training run failed: render $*" >&2; exit 1; }
 }
 train --algo bpt --rr --spp 4
@@ -34,5 +36,12 @@ train --algo vcm --rr --spp 2
 train --scene assets/scenes/veach-mis.gltf --algo bpt --rr --spp 4
 n=$(find "$dir/gcda" -name '*pathlab_renderer.dir*.gcda' | wc -l)
 if [ "$n" -lt 20 ]; then echo "pathlab: the training wrote only $n renderer profiles to $dir/gcda" >&2; exit 1; fi
+# Counts that did not change keep their file's time: build/ recompiles only the
+# sources whose counts changed (each renderer object depends on its profile file).
+for f in "$dir"/gcda/*.gcda; do
+  old=$dir/gcda-previous/${f##*/}
+  if [ -f "$old" ] && cmp -s "$f" "$old"; then touch -r "$old" "$f"; fi
+done
+rm -rf "$dir/gcda-previous"
 touch "$stamp"
 echo "pathlab: renderer profile trained ($dir/gcda)"
