@@ -9,10 +9,12 @@ target_include_directories(pathlab_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.
 target_link_libraries(pathlab_renderer PUBLIC glm::glm embree TBB::tbb PRIVATE nanoflann::nanoflann)
 target_compile_definitions(pathlab_renderer PUBLIC GLM_FORCE_XYZW_ONLY)
 # The per-sample loop lives here: -O3 (images are the same bits as at -O2, the
-# image-hash tests check it). GCC 12 at -O3 warns falsely inside std::string's
-# operator+ (GCC bug 105329).
+# image-hash tests check it); -fno-math-errno: sqrt and the other maths
+# functions need not set errno (nothing here reads it), so sqrt is one
+# instruction with no call behind it, the same values. GCC 12 at -O3 warns
+# falsely inside std::string's operator+ (GCC bug 105329).
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_TSAN)
-  target_compile_options(pathlab_renderer PRIVATE -O3)
+  target_compile_options(pathlab_renderer PRIVATE -O3 -fno-math-errno)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(pathlab_renderer PRIVATE -Wno-restrict)
   endif()
