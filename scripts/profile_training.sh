@@ -3,8 +3,9 @@
 # instrumented `pathlab` in DIR (default build-profile) and renders the training
 # set with it. The renderer's branch and call counts go to DIR/gcda, which the
 # Release build in build/ reads (-DPATHLAB_PROFILE=use). It trains again only
-# when the instrumented renderer library changed.
+# when the instrumented renderer library or this script changed.
 set -euo pipefail
+script=$(realpath "$0")
 cd "$(dirname "$0")/.."
 dir=${1:-build-profile}
 mkdir -p "$dir"
@@ -13,7 +14,7 @@ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPATHLAB_GUI=OFF -DPAT
     -DPATHLAB_BENCH=OFF -DPATHLAB_PROFILE=generate -DPATHLAB_PROFILE_DIR="$dir/gcda" >/dev/null
 cmake --build "$dir" -j"$(nproc)" --target pathlab
 stamp=$dir/trained
-if [ -f "$stamp" ] && [ "$stamp" -nt "$dir/renderer/libpathlab_renderer.a" ]; then exit 0; fi
+if [ -f "$stamp" ] && [ "$stamp" -nt "$dir/renderer/libpathlab_renderer.a" ] && [ "$stamp" -nt "$script" ]; then exit 0; fi
 rm -rf "$dir/gcda-previous"
 if [ -d "$dir/gcda" ]; then mv "$dir/gcda" "$dir/gcda-previous"; fi
 mkdir -p "$dir/gcda" "$dir/training"
