@@ -3,7 +3,7 @@
 # renderer/ compiled with the profile of a short training render
 # (scripts/profile_training.sh; PATHLAB_PGO=0 builds without it).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd -P "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 profile=(-DPATHLAB_PROFILE=off)
 if [ "${PATHLAB_PGO:-1}" != 0 ]; then

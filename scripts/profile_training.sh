@@ -6,15 +6,18 @@
 # when the instrumented renderer library or this script changed.
 set -euo pipefail
 script=$(realpath "$0")
-cd "$(dirname "$0")/.."
+cd -P "$(dirname "$0")/.."
 dir=${1:-build-profile}
 mkdir -p "$dir"
-dir=$(cd "$dir" && pwd -P)
+dir=$(cd -P "$dir" && pwd -P)
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPATHLAB_GUI=OFF -DPATHLAB_TESTS=OFF \
     -DPATHLAB_BENCH=OFF -DPATHLAB_PROFILE=generate -DPATHLAB_PROFILE_DIR="$dir/gcda" >/dev/null
 cmake --build "$dir" -j"$(nproc)" --target pathlab
 stamp=$dir/trained
-if [ -f "$stamp" ] && [ "$stamp" -nt "$dir/renderer/libpathlab_renderer.a" ] && [ "$stamp" -nt "$script" ]; then exit 0; fi
+profiles="$dir/gcda/renderer#CMakeFiles#pathlab_renderer.dir#"
+if [ -f "$stamp" ] && [ -f "${profiles}bpt.cpp.gcda" ] && [ "$stamp" -nt "$dir/renderer/libpathlab_renderer.a" ] &&
+    [ "$stamp" -nt "$script" ]; then exit 0; fi
+rm -f "$stamp"
 rm -rf "$dir/gcda-previous"
 if [ -d "$dir/gcda" ]; then mv "$dir/gcda" "$dir/gcda-previous"; fi
 mkdir -p "$dir/gcda" "$dir/training"
@@ -25,7 +28,7 @@ log=$dir/training/log.txt
 : >"$log"
 train() {
   "$dir/pathlab" render --quiet --threads 1 --size 192x192 --out "$dir/training/image.pfm" "$@" 2>>"$log" ||
-    { cat "$log" >&2; echo "pathlab: the profile training run failed: render $*" >&2; exit 1; }
+    { cat "$log" >&2; echo "pathlab: the profile training run failed: render $* (PATHLAB_PGO=0 builds without a profile)" >&2; exit 1; }
 }
 train --algo bpt --rr --spp 4
 train --algo bpt --spp 2
@@ -35,7 +38,7 @@ train --algo pt --rr --spp 16
 train --algo lt --rr --spp 4
 train --algo vcm --rr --spp 2
 train --scene assets/scenes/veach-mis.gltf --algo bpt --rr --spp 4
-n=$(find "$dir/gcda" -name '*pathlab_renderer.dir*.gcda' | wc -l)
+n=$(find "$dir/gcda" -name 'renderer#CMakeFiles#pathlab_renderer.dir#*.gcda' | wc -l)
 if [ "$n" -lt 20 ]; then echo "pathlab: the training wrote only $n renderer profiles to $dir/gcda" >&2; exit 1; fi
 # Counts that did not change keep their file's time: build/ recompiles only the
 # sources whose counts changed (each renderer object depends on its profile file).
