@@ -16,6 +16,9 @@ option(PATHLAB_BENCH "Build the benchmarks" ON)
 set(PATHLAB_PROFILE "off" CACHE STRING "Profile-guided optimisation of renderer/ (GCC): off | generate | use (scripts/build.sh)")
 set_property(CACHE PATHLAB_PROFILE PROPERTY STRINGS off generate use)
 set(PATHLAB_PROFILE_DIR "" CACHE PATH "PATHLAB_PROFILE: where the training run's .gcda files are written and read")
+string(TOLOWER "${PATHLAB_PROFILE}" PATHLAB_PROFILE_MODE)
+# GCC names a profile file after its object's path below the build directory (renderer/CMakeLists.txt).
+set(PATHLAB_PROFILE_PREFIX "${PATHLAB_PROFILE_DIR}/renderer#CMakeFiles#pathlab_renderer.dir#")
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -26,22 +26,20 @@ endif()
 # (tests/test_image_hashes). -fprofile-prefix-path names the files relative to
 # the build directory, so the two builds can live in different directories;
 # -fprofile-partial-training: what the training did not run is compiled as without profile.
-string(TOLOWER "${PATHLAB_PROFILE}" profile_mode)
-if(NOT profile_mode STREQUAL "off" AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_TSAN)
+if(NOT PATHLAB_PROFILE_MODE STREQUAL "off" AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_TSAN)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR PATHLAB_PROFILE_DIR STREQUAL "")
     message(FATAL_ERROR "PATHLAB_PROFILE=${PATHLAB_PROFILE} needs GCC and PATHLAB_PROFILE_DIR")
   endif()
   # GCC names the files after the object's real path (no symbolic links): strip the real build directory.
   file(REAL_PATH "${CMAKE_BINARY_DIR}" real_binary_dir)
   set(profile_paths -fprofile-dir=${PATHLAB_PROFILE_DIR} -fprofile-prefix-path=${real_binary_dir})
-  set(profile_prefix "${PATHLAB_PROFILE_DIR}/renderer#CMakeFiles#pathlab_renderer.dir#")
-  if(profile_mode STREQUAL "use" AND NOT EXISTS "${profile_prefix}bpt.cpp.gcda")
-    message(FATAL_ERROR "PATHLAB_PROFILE=use: no profile in ${PATHLAB_PROFILE_DIR} (scripts/build.sh trains one)")
-  endif()
-  if(profile_mode STREQUAL "generate")
+  if(PATHLAB_PROFILE_MODE STREQUAL "generate")
     target_compile_options(pathlab_renderer PRIVATE -fprofile-generate -fprofile-update=prefer-atomic ${profile_paths})
     target_link_options(pathlab_renderer INTERFACE -fprofile-generate)
-  elseif(profile_mode STREQUAL "use")
+  elseif(PATHLAB_PROFILE_MODE STREQUAL "use")
+    if(NOT EXISTS "${PATHLAB_PROFILE_PREFIX}bpt.cpp.gcda")
+      message(FATAL_ERROR "PATHLAB_PROFILE=use: no profile in ${PATHLAB_PROFILE_DIR} (scripts/build.sh trains one)")
+    endif()
     # A source changed since the training: that file is compiled without profile (a warning, not an error);
     # files the training program does not link (vertex_lobe.cpp, the GUI's) have no profile: no warning.
     target_compile_options(pathlab_renderer PRIVATE -fprofile-use -fprofile-partial-training
@@ -50,7 +48,7 @@ if(NOT profile_mode STREQUAL "off" AND CMAKE_BUILD_TYPE STREQUAL "Release" AND N
     # keeps the time of a file whose counts did not).
     get_target_property(renderer_sources pathlab_renderer SOURCES)
     foreach(src IN LISTS renderer_sources)
-      set(gcda "${profile_prefix}${src}.gcda")
+      set(gcda "${PATHLAB_PROFILE_PREFIX}${src}.gcda")
       if(EXISTS "${gcda}")
         set_property(SOURCE ${src} APPEND PROPERTY OBJECT_DEPENDS "${gcda}")
       endif()

@@ -265,9 +265,14 @@ void Scene::buildBvh() {
         embree_->geomKind[id] = kind;
         embree_->geomIndex[id] = index;
     };
+    embree_->faceNormals.assign(meshes.size(), {});
     for (size_t mi = 0; mi < meshes.size(); ++mi) {
         Mesh& m = meshes[mi];
         if (m.triangles.empty()) continue;
+        for (const glm::uvec3& tri : m.triangles) {
+            const Vec3 &a = m.positions[tri.x], &b = m.positions[tri.y], &c = m.positions[tri.z];
+            embree_->faceNormals[mi].push_back(glm::normalize(glm::cross(b - a, c - a)));
+        }
         // Embree reads the last float3 vertex with a 16-byte load: one spare vertex of storage behind it.
         m.positions.reserve(m.positions.size() + 1);
         RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -277,13 +282,6 @@ void Scene::buildBvh() {
                                    sizeof(glm::uvec3), m.triangles.size());
         attach(g, 0, int(mi));
     }
-    embree_->faceNormals.assign(meshes.size(), {});
-    for (size_t mi = 0; mi < meshes.size(); ++mi)
-        for (const glm::uvec3& tri : meshes[mi].triangles) {
-            const Vec3 &a = meshes[mi].positions[tri.x], &b = meshes[mi].positions[tri.y],
-                       &c = meshes[mi].positions[tri.z];
-            embree_->faceNormals[mi].push_back(glm::normalize(glm::cross(b - a, c - a)));
-        }
     embree_->directSpheres = !spheres.empty() && spheres.size() <= kDirectSpheres;
     if (embree_->directSpheres) {  // no Embree geometry: the id it would have
         embree_->sphereGeomId = unsigned(embree_->geomKind.size());

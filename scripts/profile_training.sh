@@ -38,7 +38,7 @@ train --algo pt --rr --spp 16
 train --algo lt --rr --spp 4
 train --algo vcm --rr --spp 2
 train --scene assets/scenes/veach-mis.gltf --algo bpt --rr --spp 4
-n=$(find "$dir/gcda" -name 'renderer#CMakeFiles#pathlab_renderer.dir#*.gcda' | wc -l)
+n=$(find "$dir/gcda" -path "${profiles}*.gcda" | wc -l)
 if [ "$n" -lt 20 ]; then echo "pathlab: the training wrote only $n renderer profiles to $dir/gcda" >&2; exit 1; fi
 # Counts that did not change keep their file's time: build/ recompiles only the
 # sources whose counts changed (each renderer object depends on its profile file).

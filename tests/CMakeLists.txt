@@ -61,10 +61,9 @@ set_tests_properties(pixel_cli PROPERTIES TIMEOUT 600)
 # A profile-guided build (scripts/build.sh) found its training profile: one file per
 # renderer source the training program links, named as build/ looks for them (a wrong
 # path would silently build without).
-string(TOLOWER "${PATHLAB_PROFILE}" profile_mode)
-if(profile_mode STREQUAL "use")
+if(PATHLAB_PROFILE_MODE STREQUAL "use")
   add_test(NAME profile_found COMMAND bash -c
-    "n=$(find '${PATHLAB_PROFILE_DIR}' -name 'renderer#CMakeFiles#pathlab_renderer.dir#*.gcda' | wc -l); echo \"$n profiles\"; [ $n -ge 20 ] && [ -f '${PATHLAB_PROFILE_DIR}/renderer#CMakeFiles#pathlab_renderer.dir#bpt_techniques.cpp.gcda' ]")
+    "n=$(find '${PATHLAB_PROFILE_DIR}' -path '${PATHLAB_PROFILE_PREFIX}*.gcda' | wc -l); echo \"$n profiles\"; [ $n -ge 20 ] && [ -f '${PATHLAB_PROFILE_PREFIX}bpt_techniques.cpp.gcda' ]")
 endif()
 # The stress suite (assets/scenes/stress) in its short mode: exit 1 when a case fails.
 add_test(NAME stress COMMAND $<TARGET_FILE:pathlab> stress)
