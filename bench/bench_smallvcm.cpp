@@ -218,6 +218,18 @@ void printRays(const Options& o, const Samples& s) {
 }
 
 Image loadReference(const Options& o) {
+    if (o.referenceAlgorithm == "pathlab") {
+        std::printf("reference: PathLab bpt --rr (power, seed %llu), %d samples per pixel ...\n",
+                    (unsigned long long)kReferenceSeed, o.referenceIterations);
+        std::fflush(stdout);
+        Image ref = renderPathLabReference(o.referenceIterations, o.threads);
+        if (!o.imageDir.empty()) {
+            writeImage(o.imageDir + "/equal-time-reference.pfm", ref);
+            std::printf("reference kept: %s/equal-time-reference.pfm (--reference for the next run)\n",
+                        o.imageDir.c_str());
+        }
+        return ref;
+    }
     const std::string out = o.workDir + "/smallvcm-reference.hdr";
     std::printf("reference: SmallVCM %s, %d iterations ...\n", o.referenceAlgorithm.c_str(), o.referenceIterations);
     std::fflush(stdout);
@@ -231,7 +243,7 @@ Image loadReference(const Options& o) {
 }
 
 void runEqualTime(const Options& o, const Image& reference) {
-    std::vector<double> ours, theirs, ratio, tOurs, tTheirs;
+    std::vector<double> ours, theirs, ratio, tOurs, tTheirs, iterations;
     EqualTimeResult last;
     for (int i = 0; i < o.runs; ++i) {
         last = equalTime(o.smallvcm, o.equalTime, int(sysconf(_SC_NPROCESSORS_ONLN)), reference, o.workDir, o.threads,
@@ -242,15 +254,18 @@ void runEqualTime(const Options& o, const Image& reference) {
         ratio.push_back(last.relMsePathLab / last.relMseSmallVcm);
         tOurs.push_back(last.pathlabSeconds);
         tTheirs.push_back(last.smallvcmSeconds);
+        iterations.push_back(last.pathlabIterations);
     }
-    std::printf("\nequal time (reference: %s): SmallVCM bpt %s s wall, PathLab bpt --rr (power, %s sampler%s) %s s\n",
-                o.reference.empty() ? ("SmallVCM " + o.referenceAlgorithm + ", " +
+    std::printf("\nequal time (reference: %s): SmallVCM bpt %s s wall, PathLab bpt --rr (power, %s sampler%s) %s s, %s "
+                "iterations\n",
+                o.reference.empty() ? ((o.referenceAlgorithm == "pathlab" ? "PathLab bpt, "
+                                                                             : "SmallVCM " + o.referenceAlgorithm + ", ") +
                                        std::to_string(o.referenceIterations) + " iterations")
                                           .c_str()
                                     : o.reference.c_str(),
                 cell(runStats(tTheirs), "%.1f", o.runs).c_str(), o.sampler.c_str(),
                 o.connectionRoulette > 0 ? (", --connection-rr " + formatFraction(o.connectionRoulette)).c_str() : "",
-                cell(runStats(tOurs), "%.1f", o.runs).c_str());
+                cell(runStats(tOurs), "%.1f", o.runs).c_str(), cell(runStats(iterations), "%.0f", o.runs).c_str());
     std::printf("relMSE: PathLab %s, SmallVCM %s, PathLab / SmallVCM %s\n",
                 cell(runStats(ours), "%.4f", o.runs).c_str(), cell(runStats(theirs), "%.4f", o.runs).c_str(),
                 cell(runStats(ratio), "%.2fx", o.runs).c_str());
@@ -304,8 +319,8 @@ int main(int argc, char** argv) {
         "--equal-time", o.equalTime,
         "instead of the throughput table: the relMSE of both BPTs after this many seconds (needs --smallvcm)");
     cli.add_option("--images", o.imageDir,
-                   "equal time: write both images and the reference as PNG here (created; SmallVCM's reference "
-                   "also as HDR)");
+                   "equal time: write both images and the reference as PNG here (created; a rendered reference "
+                   "also as HDR or PFM)");
     cli.add_option("--sampler", o.sampler, "equal time: PathLab's sampler (SmallVCM's is independent)")
         ->check(CLI::IsMember({"independent", "sobol"}))
         ->capture_default_str();
@@ -313,10 +328,11 @@ int main(int argc, char** argv) {
                    "equal time: PathLab's connection roulette, F x the mean pixel value (0: off)")
         ->check(CLI::Range(0.0, 100.0));
     cli.add_option("--reference", o.reference, "reference image (.exr, .pfm, .hdr); default: SmallVCM renders one");
-    cli.add_option("--reference-iterations", o.referenceIterations, "iterations of SmallVCM's reference")
+    cli.add_option("--reference-iterations", o.referenceIterations, "iterations (samples per pixel) of the reference")
         ->capture_default_str();
-    cli.add_option("--reference-algorithm", o.referenceAlgorithm, "SmallVCM's algorithm for the reference")
-        ->check(CLI::IsMember({"pt", "bpt", "vcm"}))
+    cli.add_option("--reference-algorithm", o.referenceAlgorithm,
+                   "the reference: SmallVCM's pt, bpt or vcm, or PathLab's bpt with a seed of its own (pathlab)")
+        ->check(CLI::IsMember({"pt", "bpt", "vcm", "pathlab"}))
         ->capture_default_str();
     try {
         cli.parse(argc, argv);

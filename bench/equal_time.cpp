@@ -17,9 +17,7 @@ Image flipVertically(const Image& img) {
     return out;
 }
 
-// Whole iterations while the next one, at the last one's length, ends nearer `wall`.
-Image renderPathLab(double wall, int threads, SamplerKind sampler, double connectionRoulette, EqualTimeResult& res) {
-    Scene scene = scenes::loadScene("cornell-smallvcm", 512, 512);
+RenderSettings bptSettings(SamplerKind sampler, double connectionRoulette, uint64_t seed) {
     RenderSettings st;
     st.algorithm = Algorithm::BPT;
     st.heuristic = MisHeuristic::Power;
@@ -27,7 +25,14 @@ Image renderPathLab(double wall, int threads, SamplerKind sampler, double connec
     st.maxLength = 10;
     st.sampler = sampler;
     st.connectionRoulette = connectionRoulette;
-    ProgressiveRenderer r(scene, st, false, threads);
+    st.seed = seed;
+    return st;
+}
+
+// Whole iterations while the next one, at the last one's length, ends nearer `wall`.
+Image renderPathLab(double wall, int threads, SamplerKind sampler, double connectionRoulette, EqualTimeResult& res) {
+    Scene scene = scenes::loadScene("cornell-smallvcm", 512, 512);
+    ProgressiveRenderer r(scene, bptSettings(sampler, connectionRoulette, RenderSettings{}.seed), false, threads);
     double last = 0;
     while (r.seconds() + 0.5 * last < wall) {
         const double before = r.seconds();
@@ -40,6 +45,13 @@ Image renderPathLab(double wall, int threads, SamplerKind sampler, double connec
 }
 
 }  // namespace
+
+Image renderPathLabReference(int iterations, int threads) {
+    Scene scene = scenes::loadScene("cornell-smallvcm", 512, 512);
+    ProgressiveRenderer r(scene, bptSettings(SamplerKind::Independent, 0.0, kReferenceSeed), false, threads);
+    for (int i = 0; i < iterations; ++i) r.renderIteration();
+    return r.film().image();
+}
 
 double meanValue(const Image& img) {
     double s = 0;

@@ -27,6 +27,12 @@ EqualTimeResult equalTime(const std::string& smallvcm, double seconds, int cpus,
                           const std::string& workDir, int threads, const std::string& imageDir = "",
                           SamplerKind sampler = SamplerKind::Independent, double connectionRoulette = 0.0);
 
+// A reference from PathLab's own BPT (power heuristic, Russian roulette,
+// independent sampler), `iterations` samples per pixel, with a seed no
+// equal-time run uses: its errors are independent of both images compared.
+constexpr uint64_t kReferenceSeed = 1000003;
+Image renderPathLabReference(int iterations, int threads);
+
 double meanValue(const Image& img);
 
 }  // namespace pl::bench

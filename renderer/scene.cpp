@@ -402,22 +402,20 @@ bool Scene::directSphereBlocks(const Vec3& o, const Vec3& d, float tMin, float t
     return false;
 }
 
-float Scene::rayEpsilon(const Vec3& p) const {
-    float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
-    return rayEpsilon_ + 4e-7f * m;
-}
+namespace {
+// max |p_i|: the scale of p's rounding error.
+float maxAbs(const Vec3& p) { return std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z))); }
+}  // namespace
 
-float Scene::surfaceTolerance(const Vec3& p) const {
-    float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
-    return 0.1f * rayEpsilon_ + 4e-7f * m;
-}
+float Scene::rayEpsilon(const Vec3& p) const { return rayEpsilon_ + 4e-7f * maxAbs(p); }
+
+float Scene::surfaceTolerance(const Vec3& p) const { return 0.1f * rayEpsilon_ + 4e-7f * maxAbs(p); }
 
 // A ray at angle theta to the surface meets it again up to surfaceTolerance / sin(theta) away:
 // beyond tMin = rayEpsilon when |cos(n, dir)| < surfaceTolerance / rayEpsilon (about 0.1).
-// (rayEpsilon and surfaceTolerance written out with one max |p_i|: the same floats.)
-bool Scene::grazing(const Vec3& p, const Vec3& n, const Vec3& dir) const {
+// (rayEpsilon and surfaceTolerance written out with one max |p_i|, m: the same floats.)
+bool Scene::grazing(float m, const Vec3& n, const Vec3& dir) const {
     if (!(glm::dot(n, n) > 0.f)) return false;
-    const float m = std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z)));
     return std::abs(glm::dot(n, dir)) * (rayEpsilon_ + 4e-7f * m) < 0.1f * rayEpsilon_ + 4e-7f * m;
 }
 
@@ -433,7 +431,7 @@ bool Scene::onOwnTriangles(const Hit& h, const Vec3& p, const Vec3& n) const {
 }
 
 bool Scene::intersect(const Vec3& o, const Vec3& n, const Vec3& d, float tMin, float tMax, Hit& hit) const {
-    if (!grazing(o, n, d)) return intersect(o, d, tMin, tMax, hit);
+    if (!grazing(maxAbs(o), n, d)) return intersect(o, d, tMin, tMax, hit);
     for (int skip = 0; skip < 8; ++skip) {
         if (!intersect(o, d, tMin, tMax, hit)) return false;
         if (!onOwnTriangles(hit, o, n)) return true;
@@ -443,9 +441,7 @@ bool Scene::intersect(const Vec3& o, const Vec3& n, const Vec3& d, float tMin, f
 }
 
 bool Scene::segmentClear(const Vec3& a, const Vec3& na, const Vec3& dir, float t0, float t1, const Vec3& b,
-                         const Vec3& nb) const {
-    const bool grazingA = grazing(a, na, dir), grazingB = grazing(b, nb, -dir);
-    if (!grazingA && !grazingB) return !occluded(a, dir, t0, t1);
+                         const Vec3& nb, bool grazingA, bool grazingB) const {
     for (int skip = 0; skip < 8; ++skip) {
         Hit h;
         if (!intersect(a, dir, t0, t1, h)) return true;
@@ -459,17 +455,24 @@ bool Scene::segmentClear(const Vec3& a, const Vec3& na, const Vec3& dir, float t
     return true;
 }
 
+// max |p_i| of each end once: for its ray epsilon and for its grazing test.
 bool Scene::visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const {
     Vec3 d = b - a;
     float len = glm::length(d);
     if (!(len > 0.f)) return true;
-    float ea = rayEpsilon(a), eb = rayEpsilon(b);
+    const float ma = maxAbs(a), mb = maxAbs(b);
+    const float ea = rayEpsilon_ + 4e-7f * ma, eb = rayEpsilon_ + 4e-7f * mb;  // rayEpsilon(a), rayEpsilon(b)
     if (len <= ea + eb) return true;
-    return segmentClear(a, na, d / len, ea, len - eb, b, nb);
+    const Vec3 dir = d / len;
+    const bool grazingA = grazing(ma, na, dir), grazingB = grazing(mb, nb, -dir);
+    if (!grazingA && !grazingB) return !occluded(a, dir, ea, len - eb);
+    return segmentClear(a, na, dir, ea, len - eb, b, nb, grazingA, grazingB);
 }
 
 bool Scene::unoccluded(const Vec3& p, const Vec3& n, const Vec3& dir) const {
-    return segmentClear(p, n, dir, rayEpsilon(p), INFINITY, p, Vec3(0.f));
+    const float m = maxAbs(p), e = rayEpsilon_ + 4e-7f * m;
+    if (!grazing(m, n, dir)) return !occluded(p, dir, e, INFINITY);
+    return segmentClear(p, n, dir, e, INFINITY, p, Vec3(0.f), true, false);
 }
 
 bool Scene::visible(const Vec3& a, const Vec3& b) const {
