@@ -256,16 +256,17 @@ void runEqualTime(const Options& o, const Image& reference) {
         tTheirs.push_back(last.smallvcmSeconds);
         iterations.push_back(last.pathlabIterations);
     }
-    std::printf("\nequal time (reference: %s): SmallVCM bpt %s s wall, PathLab bpt --rr (power, %s sampler%s) %s s, %s "
-                "iterations\n",
-                o.reference.empty() ? ((o.referenceAlgorithm == "pathlab" ? "PathLab bpt, "
-                                                                             : "SmallVCM " + o.referenceAlgorithm + ", ") +
-                                       std::to_string(o.referenceIterations) + " iterations")
-                                          .c_str()
-                                    : o.reference.c_str(),
-                cell(runStats(tTheirs), "%.1f", o.runs).c_str(), o.sampler.c_str(),
-                o.connectionRoulette > 0 ? (", --connection-rr " + formatFraction(o.connectionRoulette)).c_str() : "",
-                cell(runStats(tOurs), "%.1f", o.runs).c_str(), cell(runStats(iterations), "%.0f", o.runs).c_str());
+    std::printf(
+        "\nequal time (reference: %s): SmallVCM bpt %s s wall, PathLab bpt --rr (power, %s sampler%s) %s s, %s "
+        "iterations\n",
+        o.reference.empty()
+            ? ((o.referenceAlgorithm == "pathlab" ? "PathLab bpt, " : "SmallVCM " + o.referenceAlgorithm + ", ") +
+               std::to_string(o.referenceIterations) + " iterations")
+                  .c_str()
+            : o.reference.c_str(),
+        cell(runStats(tTheirs), "%.1f", o.runs).c_str(), o.sampler.c_str(),
+        o.connectionRoulette > 0 ? (", --connection-rr " + formatFraction(o.connectionRoulette)).c_str() : "",
+        cell(runStats(tOurs), "%.1f", o.runs).c_str(), cell(runStats(iterations), "%.0f", o.runs).c_str());
     std::printf("relMSE: PathLab %s, SmallVCM %s, PathLab / SmallVCM %s\n",
                 cell(runStats(ours), "%.4f", o.runs).c_str(), cell(runStats(theirs), "%.4f", o.runs).c_str(),
                 cell(runStats(ratio), "%.2fx", o.runs).c_str());

@@ -111,8 +111,8 @@ private:
     void buildLightSelection();
     void buildBvh();
     // The segment's ends known to be grazing (at least one): hits on their own planes are skipped.
-    bool segmentClear(const Vec3& a, const Vec3& na, const Vec3& dir, float t0, float t1, const Vec3& b,
-                      const Vec3& nb, bool grazingA, bool grazingB) const;
+    bool segmentClear(const Vec3& a, const Vec3& na, const Vec3& dir, float t0, float t1, const Vec3& b, const Vec3& nb,
+                      bool grazingA, bool grazingB) const;
     float surfaceTolerance(const Vec3& p) const;  // how far a rounded vertex can be off its surface
     // Its own surface may lie beyond tMin; `scale` = max |p_i| of the vertex (maxAbs).
     bool grazing(float scale, const Vec3& n, const Vec3& dir) const;
