@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "analysis/error_metrics.h"
 #include "equal_time.h"
 #include "io/image_file.h"
 #include "pathlab_run.h"
@@ -52,8 +53,10 @@ struct Options {
     double equalTime = 0;
     int referenceIterations = 1024;
     // SmallVCM has a fixed seed: a bpt reference would contain its equal-time run's
-    // own first iterations (correlated errors), so the default reference is its pt.
+    // own first iterations (correlated errors), so the default reference is its pt;
+    // "pathlab": PathLab's BPT at a seed of its own (equal_time.h).
     std::string referenceAlgorithm = "pt";
+    std::vector<std::string> compare;  // images to measure against --reference, nothing rendered
     bool vcm = false;
     std::string sampler = "independent";  // PathLab's, in equal-time mode
     double connectionRoulette = 0.0;      // PathLab's, in equal-time mode
@@ -302,6 +305,24 @@ int fail(const std::string& message, int code = 2) {
     return code;
 }
 
+// --compare: the equal-time error measure between stored images, e.g. two references.
+int compareImages(const Options& o, const Image& reference) {
+    if (o.reference.empty()) return fail("--compare needs --reference FILE");
+    for (const std::string& f : o.compare) {
+        Image x;
+        try {
+            x = readImage(f);
+        } catch (const std::exception& e) {
+            return fail(std::string("--compare ") + e.what());
+        }
+        if (x.width != reference.width || x.height != reference.height)
+            return fail("--compare " + f + ": not the size of the reference");
+        std::printf("%s against %s: relMSE %.4f, means %.4f and %.4f\n", f.c_str(), o.reference.c_str(),
+                    errorMetrics(x, reference).relMse, meanValue(x), meanValue(reference));
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -329,6 +350,8 @@ int main(int argc, char** argv) {
                    "equal time: PathLab's connection roulette, F x the mean pixel value (0: off)")
         ->check(CLI::Range(0.0, 100.0));
     cli.add_option("--reference", o.reference, "reference image (.exr, .pfm, .hdr); default: SmallVCM renders one");
+    cli.add_option("--compare", o.compare,
+                   "with --reference: the relMSE and mean of each of these images against it (nothing rendered)");
     cli.add_option("--reference-iterations", o.referenceIterations, "iterations (samples per pixel) of the reference")
         ->capture_default_str();
     cli.add_option("--reference-algorithm", o.referenceAlgorithm,
@@ -365,6 +388,7 @@ int main(int argc, char** argv) {
         if (reference.width != 512 || reference.height != 512)
             return fail("--reference " + o.reference + ": not 512x512");
     }
+    if (!o.compare.empty()) return compareImages(o, reference);
     try {
         std::error_code ec;
         o.workDir = (std::filesystem::temp_directory_path() / ("pathlab-bench-" + std::to_string(getpid()))).string();

@@ -28,6 +28,7 @@ expect 2 "give --smallvcm PATH" -- --equal-time 5
 expect 2 "missing.exr" -- --smallvcm /bin/true --equal-time 1 --reference "$tmp/missing.exr"
 expect 2 "\-\-sampler: halton not in" -- --sampler halton
 expect 2 "\-\-reference-algorithm: foo not in" -- --reference-algorithm foo
+expect 2 "\-\-compare needs \-\-reference FILE" -- --compare "$tmp/a.pfm"
 touch "$tmp/a-file"
 expect 2 "\-\-images $tmp/a-file/x: cannot create the directory" -- --smallvcm /bin/true --equal-time 1 --images "$tmp/a-file/x"
 exit $fail

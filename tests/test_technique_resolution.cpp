@@ -4,7 +4,8 @@
 // image; a slot kept at full resolution has the same bits as when every slot
 // is; thumbnails are the block means of the full-resolution images; a slot
 // that gains full resolution during a render averages exactly the
-// iterations since (the difference of two all-full renders); thumbnails are
+// iterations since (the difference of two all-full renders); a slot that
+// stays full when the others go to thumbnails keeps its sums; thumbnails are
 // the same bits for any thread count (no two threads share a thumbnail row).
 #include <gtest/gtest.h>
 #include <cstring>
@@ -144,6 +145,37 @@ TEST(TechniqueResolution, GainedFullResolutionAveragesTheIterationsSince) {
     late.setTechniqueResolution(thumbnailsAnd(4, plan.slotCount(), {}));
     EXPECT_EQ(late.film().techniqueBytes(), size_t(plan.slotCount()) * 6 * 6 * 8 * sizeof(float));
     EXPECT_EQ(late.film().techniqueIterations(s12, 1), 0u);
+}
+
+// Going from every slot at full resolution to thumbnails keeps a slot that
+// stays full with everything it accumulated: the same bits as a render that
+// never changed.
+TEST(TechniqueResolution, SlotsThatStayFullKeepTheirSums) {
+    Scene scene = scenes::loadScene("cornell-smallvcm", 20, 18);
+    ProgressiveRenderer all(scene, settings(), true, 2), later(scene, settings(), true, 2);
+    const TechniquePlan& plan = all.integrator().plan();
+    const int s12 = plan.slot(1, 2), s21 = plan.slot(2, 1);
+    for (int i = 0; i < 2; ++i) {
+        all.renderIteration();
+        later.renderIteration();
+    }
+    later.setTechniqueResolution(thumbnailsAnd(2, plan.slotCount(), {s12, s21}));
+    EXPECT_EQ(later.film().techniqueBytes(),
+              2 * 20 * 18 * 8 * sizeof(float) + size_t(plan.slotCount()) * 10 * 9 * 8 * sizeof(float));
+    for (int i = 0; i < 2; ++i) {
+        all.renderIteration();
+        later.renderIteration();
+    }
+    double energy = 0;
+    for (int slot : {s12, s21}) {
+        EXPECT_EQ(later.film().techniqueIterations(slot, 1), 4u);
+        for (auto kind : {kWeighted, kUnweighted, kWeight})
+            EXPECT_TRUE(sameBits(all.film().techniqueImage(slot, kind), later.film().techniqueImage(slot, kind)))
+                << slot;
+        for (float v : later.film().techniqueImage(slot, kUnweighted).rgb) energy += v;
+    }
+    EXPECT_GT(energy, 0.0);
+    EXPECT_EQ(later.film().techniqueIterations(plan.slot(0, 3), 1), 0u);  // dropped
 }
 
 TEST(TechniqueResolution, ThumbnailsAreTheSameBitsForAnyThreadCount) {
