@@ -24,10 +24,10 @@ using namespace pl::bench;
 
 namespace {
 
-// SmallVCM on this project's 2-core machine in a quiet run (BPT: 16 spp in 11.2 s of wall time).
-constexpr const char* kStoredDate = "2026-12-16";
-const std::map<std::string, double> kStoredSamplesPerSecond = {{"bpt", 0.375}, {"pt", 1.27}};  // M samples/s
-constexpr double kStoredVcmSecondsPerIteration = 0;                                            // not stored
+// SmallVCM on this project's 2-core machine in a quiet run (BPT: 0.546 s of wall time per iteration).
+constexpr const char* kStoredDate = "2026-12-24";
+const std::map<std::string, double> kStoredSamplesPerSecond = {{"bpt", 0.480}, {"pt", 1.286}};  // M samples/s
+constexpr double kStoredVcmSecondsPerIteration = 0;                                             // not stored
 constexpr double kStoredBptPeakMB = 250;
 
 struct Row {
@@ -349,7 +349,8 @@ int main(int argc, char** argv) {
     cli.add_option("--connection-rr", o.connectionRoulette,
                    "equal time: PathLab's connection roulette, F x the mean pixel value (0: off)")
         ->check(CLI::Range(0.0, 100.0));
-    cli.add_option("--reference", o.reference, "reference image (.exr, .pfm, .hdr); default: SmallVCM renders one");
+    cli.add_option("--reference", o.reference,
+                   "reference image (.exr, .pfm, .hdr); default: rendered first (--reference-algorithm)");
     cli.add_option("--compare", o.compare,
                    "with --reference: the relMSE and mean of each of these images against it (nothing rendered)");
     cli.add_option("--reference-iterations", o.referenceIterations, "iterations (samples per pixel) of the reference")
@@ -367,6 +368,8 @@ int main(int argc, char** argv) {
     if (o.spp < 1) return fail("--spp " + std::to_string(o.spp) + ": must be at least 1");
     if (o.equalTime < 0 || o.referenceIterations < 1)
         return fail("--equal-time and --reference-iterations: must be positive");
+    if (!o.compare.empty() && (o.equalTime > 0 || !o.imageDir.empty() || !o.smallvcm.empty()))
+        return fail("--compare renders nothing: drop --equal-time, --images and --smallvcm");
     if (!o.smallvcm.empty()) {
         if (std::string e = checkSmallVcmBinary(o.smallvcm); !e.empty()) return fail(e);
     } else if (o.equalTime > 0 || o.vcm) {

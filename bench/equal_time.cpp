@@ -17,22 +17,10 @@ Image flipVertically(const Image& img) {
     return out;
 }
 
-RenderSettings bptSettings(SamplerKind sampler, double connectionRoulette, uint64_t seed) {
-    RenderSettings st;
-    st.algorithm = Algorithm::BPT;
-    st.heuristic = MisHeuristic::Power;
-    st.russianRoulette = true;
-    st.maxLength = 10;
-    st.sampler = sampler;
-    st.connectionRoulette = connectionRoulette;
-    st.seed = seed;
-    return st;
-}
-
 // Whole iterations while the next one, at the last one's length, ends nearer `wall`.
 Image renderPathLab(double wall, int threads, SamplerKind sampler, double connectionRoulette, EqualTimeResult& res) {
     Scene scene = scenes::loadScene("cornell-smallvcm", 512, 512);
-    ProgressiveRenderer r(scene, bptSettings(sampler, connectionRoulette, RenderSettings{}.seed), false, threads);
+    ProgressiveRenderer r(scene, equalTimeSettings(sampler, connectionRoulette), false, threads);
     double last = 0;
     while (r.seconds() + 0.5 * last < wall) {
         const double before = r.seconds();
@@ -46,9 +34,26 @@ Image renderPathLab(double wall, int threads, SamplerKind sampler, double connec
 
 }  // namespace
 
+RenderSettings equalTimeSettings(SamplerKind sampler, double connectionRoulette) {
+    RenderSettings st;
+    st.algorithm = Algorithm::BPT;
+    st.heuristic = MisHeuristic::Power;
+    st.russianRoulette = true;
+    st.maxLength = 10;
+    st.sampler = sampler;
+    st.connectionRoulette = connectionRoulette;
+    return st;
+}
+
+RenderSettings referenceSettings() {
+    RenderSettings st = equalTimeSettings();
+    st.seed = kReferenceSeed;
+    return st;
+}
+
 Image renderPathLabReference(int iterations, int threads) {
     Scene scene = scenes::loadScene("cornell-smallvcm", 512, 512);
-    ProgressiveRenderer r(scene, bptSettings(SamplerKind::Independent, 0.0, kReferenceSeed), false, threads);
+    ProgressiveRenderer r(scene, referenceSettings(), false, threads);
     for (int i = 0; i < iterations; ++i) r.renderIteration();
     return r.film().image();
 }

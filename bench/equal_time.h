@@ -4,6 +4,7 @@
 #pragma once
 #include <string>
 #include "renderer/image.h"
+#include "renderer/render_settings.h"
 #include "renderer/sampler.h"
 
 namespace pl::bench {
@@ -27,10 +28,15 @@ EqualTimeResult equalTime(const std::string& smallvcm, double seconds, int cpus,
                           const std::string& workDir, int threads, const std::string& imageDir = "",
                           SamplerKind sampler = SamplerKind::Independent, double connectionRoulette = 0.0);
 
-// A reference from PathLab's own BPT (power heuristic, Russian roulette,
-// independent sampler), `iterations` samples per pixel, with a seed no
-// equal-time run uses: its errors are independent of both images compared.
+// PathLab's side of the equal-time run: BPT, power heuristic, Russian
+// roulette, max length 10, the default seed.
+RenderSettings equalTimeSettings(SamplerKind sampler = SamplerKind::Independent, double connectionRoulette = 0.0);
+
+// A reference from PathLab's own BPT: the equal-time settings (independent
+// sampler) with a seed no equal-time run uses, so that its errors are
+// independent of both images compared; `iterations` samples per pixel.
 constexpr uint64_t kReferenceSeed = 1000003;
+RenderSettings referenceSettings();
 Image renderPathLabReference(int iterations, int threads);
 
 double meanValue(const Image& img);

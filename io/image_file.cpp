@@ -1,5 +1,6 @@
 #include "image_file.h"
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <stb/stb_image_write.h>
@@ -52,6 +53,8 @@ void writeImage(const std::string& path, const Image& img, float exposure) {
 }
 
 Image readImage(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": no such file");
     const std::string ext = extension(path);
     Image img;
     if (ext == "exr") {

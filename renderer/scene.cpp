@@ -413,10 +413,10 @@ float Scene::surfaceTolerance(const Vec3& p) const { return 0.1f * rayEpsilon_ +
 
 // A ray at angle theta to the surface meets it again up to surfaceTolerance / sin(theta) away:
 // beyond tMin = rayEpsilon when |cos(n, dir)| < surfaceTolerance / rayEpsilon (about 0.1).
-// (rayEpsilon and surfaceTolerance written out with one max |p_i|, m: the same floats.)
-bool Scene::grazing(float m, const Vec3& n, const Vec3& dir) const {
+// (rayEpsilon and surfaceTolerance written out with one max |p_i|, scale: the same floats.)
+bool Scene::grazing(float scale, const Vec3& n, const Vec3& dir) const {
     if (!(glm::dot(n, n) > 0.f)) return false;
-    return std::abs(glm::dot(n, dir)) * (rayEpsilon_ + 4e-7f * m) < 0.1f * rayEpsilon_ + 4e-7f * m;
+    return std::abs(glm::dot(n, dir)) * (rayEpsilon_ + 4e-7f * scale) < 0.1f * rayEpsilon_ + 4e-7f * scale;
 }
 
 // Is `h` on p's own tangent plane: a surface parallel to p's, through p? Then it is p's

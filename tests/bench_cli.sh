@@ -29,6 +29,11 @@ expect 2 "missing.exr" -- --smallvcm /bin/true --equal-time 1 --reference "$tmp/
 expect 2 "\-\-sampler: halton not in" -- --sampler halton
 expect 2 "\-\-reference-algorithm: foo not in" -- --reference-algorithm foo
 expect 2 "\-\-compare needs \-\-reference FILE" -- --compare "$tmp/a.pfm"
+{ printf 'PF\n512 512\n-1\n'; head -c $((512 * 512 * 12)) /dev/zero; } >"$tmp/ref.pfm"
+{ printf 'PF\n4 4\n-1\n'; head -c $((4 * 4 * 12)) /dev/zero; } >"$tmp/small.pfm"
+expect 2 "missing.pfm: no such file" -- --reference "$tmp/ref.pfm" --compare "$tmp/missing.pfm"
+expect 2 "small.pfm: not the size of the reference" -- --reference "$tmp/ref.pfm" --compare "$tmp/small.pfm"
+expect 2 "\-\-compare renders nothing" -- --reference "$tmp/ref.pfm" --compare "$tmp/ref.pfm" --equal-time 5
 touch "$tmp/a-file"
 expect 2 "\-\-images $tmp/a-file/x: cannot create the directory" -- --smallvcm /bin/true --equal-time 1 --images "$tmp/a-file/x"
 exit $fail

@@ -15,21 +15,33 @@ using namespace pl;
 
 namespace {
 
-Image oneIterationAtDefaultSeed() {
+Image oneIteration(const RenderSettings& st) {
     Scene scene = scenes::loadScene("cornell-smallvcm", 512, 512);
-    RenderSettings st;
-    st.algorithm = Algorithm::BPT;
-    st.russianRoulette = true;
-    st.maxLength = 10;
     ProgressiveRenderer r(scene, st, false, 2);
     r.renderIteration();
     return r.film().image();
 }
 
+}  // namespace
+
+// The reference's settings are the equal-time run's but for the seed.
+TEST(BenchReference, TheEqualTimeSettingsButTheSeed) {
+    const RenderSettings run = bench::equalTimeSettings(), ref = bench::referenceSettings();
+    EXPECT_NE(ref.seed, run.seed);
+    EXPECT_EQ(ref.algorithm, run.algorithm);
+    EXPECT_EQ(ref.heuristic, run.heuristic);
+    EXPECT_EQ(ref.russianRoulette, run.russianRoulette);
+    EXPECT_EQ(ref.maxLength, run.maxLength);
+    EXPECT_EQ(ref.sampler, run.sampler);
+    EXPECT_EQ(ref.connectionRoulette, run.connectionRoulette);
+    EXPECT_EQ(run.algorithm, Algorithm::BPT);
+    EXPECT_EQ(run.heuristic, MisHeuristic::Power);
+    EXPECT_TRUE(run.russianRoulette);
+}
+
 TEST(BenchReference, SeedOfItsOwn) {
-    EXPECT_NE(bench::kReferenceSeed, RenderSettings{}.seed);
     const Image ref = bench::renderPathLabReference(1, 2);
-    const Image run = oneIterationAtDefaultSeed();
+    const Image run = oneIteration(bench::equalTimeSettings());
     ASSERT_EQ(ref.rgb.size(), run.rgb.size());
     size_t equal = 0, n = ref.rgb.size();
     double sum = 0, sum2 = 0;
@@ -43,5 +55,3 @@ TEST(BenchReference, SeedOfItsOwn) {
     const double mean = sum / double(n), se = std::sqrt((sum2 / double(n) - mean * mean) / double(n));
     EXPECT_LT(std::abs(mean), 4.0 * se) << "mean difference " << mean << ", standard error " << se;
 }
-
-}  // namespace
