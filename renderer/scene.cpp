@@ -407,16 +407,15 @@ namespace {
 float maxAbs(const Vec3& p) { return std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z))); }
 }  // namespace
 
-float Scene::rayEpsilon(const Vec3& p) const { return rayEpsilon_ + 4e-7f * maxAbs(p); }
+float Scene::rayEpsilon(const Vec3& p) const { return rayEpsilonAt(maxAbs(p)); }
 
-float Scene::surfaceTolerance(const Vec3& p) const { return 0.1f * rayEpsilon_ + 4e-7f * maxAbs(p); }
+float Scene::surfaceTolerance(const Vec3& p) const { return surfaceToleranceAt(maxAbs(p)); }
 
 // A ray at angle theta to the surface meets it again up to surfaceTolerance / sin(theta) away:
 // beyond tMin = rayEpsilon when |cos(n, dir)| < surfaceTolerance / rayEpsilon (about 0.1).
-// (rayEpsilon and surfaceTolerance written out with one max |p_i|, scale: the same floats.)
 bool Scene::grazing(float scale, const Vec3& n, const Vec3& dir) const {
     if (!(glm::dot(n, n) > 0.f)) return false;
-    return std::abs(glm::dot(n, dir)) * (rayEpsilon_ + 4e-7f * scale) < 0.1f * rayEpsilon_ + 4e-7f * scale;
+    return std::abs(glm::dot(n, dir)) * rayEpsilonAt(scale) < surfaceToleranceAt(scale);
 }
 
 // Is `h` on p's own tangent plane: a surface parallel to p's, through p? Then it is p's
@@ -461,7 +460,7 @@ bool Scene::visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb
     float len = glm::length(d);
     if (!(len > 0.f)) return true;
     const float ma = maxAbs(a), mb = maxAbs(b);
-    const float ea = rayEpsilon_ + 4e-7f * ma, eb = rayEpsilon_ + 4e-7f * mb;  // rayEpsilon(a), rayEpsilon(b)
+    const float ea = rayEpsilonAt(ma), eb = rayEpsilonAt(mb);
     if (len <= ea + eb) return true;
     const Vec3 dir = d / len;
     const bool grazingA = grazing(ma, na, dir), grazingB = grazing(mb, nb, -dir);
@@ -470,7 +469,7 @@ bool Scene::visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb
 }
 
 bool Scene::unoccluded(const Vec3& p, const Vec3& n, const Vec3& dir) const {
-    const float m = maxAbs(p), e = rayEpsilon_ + 4e-7f * m;
+    const float m = maxAbs(p), e = rayEpsilonAt(m);
     if (!grazing(m, n, dir)) return !occluded(p, dir, e, INFINITY);
     return segmentClear(p, n, dir, e, INFINITY, p, Vec3(0.f), true, false);
 }

@@ -114,6 +114,9 @@ private:
     bool segmentClear(const Vec3& a, const Vec3& na, const Vec3& dir, float t0, float t1, const Vec3& b, const Vec3& nb,
                       bool grazingA, bool grazingB) const;
     float surfaceTolerance(const Vec3& p) const;  // how far a rounded vertex can be off its surface
+    // rayEpsilon and surfaceTolerance of a vertex whose max |p_i| is `scale` (maxAbs in scene.cpp).
+    float rayEpsilonAt(float scale) const { return rayEpsilon_ + 4e-7f * scale; }
+    float surfaceToleranceAt(float scale) const { return 0.1f * rayEpsilon_ + 4e-7f * scale; }
     // Its own surface may lie beyond tMin; `scale` = max |p_i| of the vertex (maxAbs).
     bool grazing(float scale, const Vec3& n, const Vec3& dir) const;
     bool onOwnPlane(const Hit& h, const Vec3& p, const Vec3& n) const;
