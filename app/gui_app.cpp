@@ -150,10 +150,11 @@ std::string GuiApp::applyState(const GuiState& s) {
     }
     st_ = s;
     scene_ = scene;
+    session_->setPaused(true);  // paused while the state applies: no iteration without its target or reference
+    session_->setTarget(st_.targetSpp, st_.targetSeconds);
     session_->setScene(scene_, st_.settings);
     session_->setReference(reference);
     referenceField_ = st_.reference;
-    session_->setTarget(st_.targetSpp, st_.targetSeconds);
     session_->setPaused(st_.paused);
     sceneView_.setScene(scene_);
     orbit_ = st_.orbit ? *st_.orbit : viz::defaultOrbit(*scene_);

@@ -38,8 +38,8 @@ int headlessFallback(const GuiOptions& o, const std::string& why) {
     }
     if (!gl) {  // no OpenGL at all: the render only
         RenderSession session(o.threads);
+        session.setTarget(st.targetSpp, 0);  // before the scene: no iteration past it
         session.setScene(std::make_shared<const Scene>(scenes::loadScene(st.scene, st.width, st.height)), st.settings);
-        session.setTarget(st.targetSpp, 0);
         session.waitUntilIdle(3600.0);
         writeRender(*session.snapshot());
         std::printf("window screenshot: skipped (%s)\n", glError.c_str());

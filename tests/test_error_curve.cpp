@@ -31,10 +31,15 @@ std::shared_ptr<const ReferenceImages> analytic(const Scene& scene, int maxLengt
     return std::make_shared<const ReferenceImages>(loadReferenceFor("analytic", scene, "furnace", maxLength, false));
 }
 
+// The session is paused between renders, so that the commands given since the
+// last one (scene, settings, reference) all apply before its first iteration.
 std::shared_ptr<const SessionSnapshot> renderTo(RenderSession& session, int spp) {
     session.setTarget(spp, 0);
+    session.setPaused(false);
     EXPECT_TRUE(session.waitUntilIdle(300));
-    return session.snapshot();
+    auto snap = session.snapshot();
+    session.setPaused(true);
+    return snap;
 }
 
 }  // namespace
@@ -76,6 +81,7 @@ TEST(ErrorCurve, PointsAreTheErrorOfTheShownImage) {
     auto scene = furnace();
     auto ref = analytic(*scene);
     RenderSession session(2);
+    session.setPaused(true);  // commands between renders take effect together (renderTo)
     session.setScene(scene, settings());
     session.setReference(ref);
     auto snap = renderTo(session, 48);
@@ -113,6 +119,7 @@ TEST(ErrorCurve, PointsAreTheErrorOfTheShownImage) {
 TEST(ErrorCurve, EarlierConfigurationsAreKept) {
     auto scene = furnace(24);
     RenderSession session(2);
+    session.setPaused(true);  // commands between renders take effect together (renderTo)
     session.setScene(scene, settings());
     session.setReference(analytic(*scene));
     auto first = renderTo(session, 16);
@@ -163,6 +170,7 @@ TEST(ErrorCurve, MismatchedReferenceIsRejectedAndTheOldOneKept) {
     auto scene = furnace(24);
     auto ref = analytic(*scene);
     RenderSession session(2);
+    session.setPaused(true);  // commands between renders take effect together (renderTo)
     session.setScene(scene, settings());
     session.setReference(ref);
     auto other = analytic(*furnace(16));
@@ -208,6 +216,7 @@ TEST(ErrorCurve, ReferenceLoaderErrorsNameTheProblem) {
 TEST(ErrorCurve, ANewLengthsReferenceCanKeepTheCurves) {
     auto scene = furnace(24);
     RenderSession session(2);
+    session.setPaused(true);  // commands between renders take effect together (renderTo)
     session.setScene(scene, settings(Algorithm::BPT, 6));
     session.setReference(analytic(*scene, 6));
     renderTo(session, 8);

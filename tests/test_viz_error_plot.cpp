@@ -52,9 +52,11 @@ TEST(ErrorPlot, DrawsTheSessionsPointsWhereTheFrameMapsThem) {
     auto ref = std::make_shared<ReferenceImages>(loadReferenceFor("analytic", *scene, "furnace", 5, false));
     ref->relMseFloor = 3e-7;  // as a rendered reference's sidecar would say
     RenderSession session(2);
+    session.setPaused(true);  // paused while configuring: the reference applies from the first iteration on
     session.setScene(scene, s);
     session.setReference(ref);
     session.setTarget(24, 0);
+    session.setPaused(false);
     ASSERT_TRUE(session.waitUntilIdle(300));
     s.algorithm = Algorithm::LT;
     session.setSettings(s);

@@ -27,8 +27,10 @@ RenderSettings settings(int maxLength = 4) {
 TEST(RenderSession, SnapshotIsTheProgressiveRenderersImage) {
     auto scene = smallScene();
     RenderSession session(2);
-    session.setScene(scene, settings());
+    // The target before the scene: set after it, the render thread could run
+    // past it in between (a 24x24 iteration takes well under a millisecond).
     session.setTarget(3, 0);
+    session.setScene(scene, settings());
     ASSERT_TRUE(session.waitUntilIdle(120));
     auto snap = session.snapshot();
     EXPECT_EQ(snap->stats.state, SessionState::Done);
@@ -50,7 +52,6 @@ TEST(RenderSession, SnapshotIsTheProgressiveRenderersImage) {
 TEST(RenderSession, TechniqueImagesAreTheFilmsDownsampled) {
     auto scene = smallScene();
     RenderSession session(2);
-    session.setScene(scene, settings(3));
     TechniqueImageRequest req;
     req.kind = Film::TechniqueImage::Unweighted;
     req.thumbnails = {{1, 2}, {2, 1}, {0, 3}, {3, 0}};  // (3,0) is impossible with a pinhole
@@ -58,6 +59,7 @@ TEST(RenderSession, TechniqueImagesAreTheFilmsDownsampled) {
     req.large = Technique{1, 2};
     session.requestTechniqueImages(req);
     session.setTarget(2, 0);
+    session.setScene(scene, settings(3));
     ASSERT_TRUE(session.waitUntilIdle(120));
     auto snap = session.snapshot();
     ASSERT_EQ(snap->techniqueSpp, 2u);
@@ -95,8 +97,8 @@ TEST(RenderSession, OnlyTheLargeTechniqueIsKeptAtFullResolution) {
     req.factor = 4;
     req.large = Technique{1, 2};
     session.requestTechniqueImages(req);  // before the scene: from the first iteration on
-    session.setScene(scene, settings(3));
     session.setTarget(3, 0);
+    session.setScene(scene, settings(3));
     ASSERT_TRUE(session.waitUntilIdle(120));
     auto snap = session.snapshot();
     ASSERT_TRUE(snap->large.has_value());
@@ -138,8 +140,8 @@ TEST(RenderSession, AMergingCellOpenedLargeIsAtFullResolution) {
     session.requestTechniqueImages(req);
     RenderSettings st = settings(3);
     st.algorithm = Algorithm::VCM;
-    session.setScene(scene, st);
     session.setTarget(2, 0);
+    session.setScene(scene, st);
     ASSERT_TRUE(session.waitUntilIdle(120));
     auto snap = session.snapshot();
     ASSERT_TRUE(snap->large.has_value());
@@ -165,8 +167,8 @@ TEST(RenderSession, DownsampleAveragesPartialBlocks) {
 TEST(RenderSession, SettingsRestartAndBadSettingsAreRejected) {
     auto scene = smallScene();
     RenderSession session(2);
-    session.setScene(scene, settings());
     session.setTarget(2, 0);
+    session.setScene(scene, settings());
     ASSERT_TRUE(session.waitUntilIdle(120));
     const uint64_t g0 = session.snapshot()->stats.generation;
 
@@ -190,8 +192,8 @@ TEST(RenderSession, SettingsRestartAndBadSettingsAreRejected) {
 TEST(RenderSession, PauseKeepsTheAccumulationAndResetClearsIt) {
     auto scene = smallScene();
     RenderSession session(2);
-    session.setScene(scene, settings());
     session.setTarget(2, 0);
+    session.setScene(scene, settings());
     ASSERT_TRUE(session.waitUntilIdle(120));
     session.setPaused(true);
     session.setTarget(0, 0);  // no limit, but paused
@@ -215,9 +217,9 @@ TEST(RenderSession, SwitchingScenesWhileRenderingNeitherCrashesNorHangs) {
                                                         smallScene("point-over-plane", 16),
                                                         smallScene("cornell-smallvcm-diffuse", 32)};
     RenderSession session(2);
+    session.setTarget(1, 0);
     for (int round = 0; round < 3; ++round)
         for (auto& s : scenes) session.setScene(s, settings(6));  // no waiting: each cancels the last
-    session.setTarget(1, 0);
     ASSERT_TRUE(session.waitUntilIdle(120));
     auto snap = session.snapshot();
     EXPECT_EQ(snap->scene, scenes.back());
@@ -302,9 +304,9 @@ bool cloudIsStore(const LightVertexCloud& c, const LightVertexStore& store) {
 TEST(RenderSession, LightVerticesAreTheLastFinishedIterationsStore) {
     auto scene = smallScene();
     RenderSession session(2);
+    session.setTarget(3, 0);
     session.setScene(scene, vcmSettings());
     session.requestLightVertices(size_t(1) << 30);
-    session.setTarget(3, 0);
     ASSERT_TRUE(session.waitUntilIdle(120));
     auto snap = session.snapshot();
     ASSERT_EQ(snap->stats.spp, 3u);
@@ -348,8 +350,8 @@ TEST(RenderSession, MergeQueryIsTheStoresOwnAnswer) {
     auto scene = smallScene();
     const RenderSettings s = vcmSettings(0.08);  // large enough to find several vertices at 24x24
     RenderSession session(2);
-    session.setScene(scene, s);
     session.setTarget(3, 0);
+    session.setScene(scene, s);
     ASSERT_TRUE(session.waitUntilIdle(120));  // the three iterations done: the live store is the third's
     auto ref = renderedBy(*scene, s, 3);
     auto first = renderedBy(*scene, s, 1);

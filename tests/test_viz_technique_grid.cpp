@@ -42,8 +42,6 @@ Drawn drawGrid(const std::string& techniques, Film::TechniqueImage kind, Techniq
     s.techniques = techniques;
     s.algorithm = algo;
     s.mergeRadius = 0.05;
-    RenderSession session(2);
-    session.setScene(scene, s);
     TechniquePlan plan(*scene, s.maxLength, techniqueMask(s));
     if (usesMerging(algo)) plan.addMergeCells();
     TechniqueImageRequest req;
@@ -54,8 +52,10 @@ Drawn drawGrid(const std::string& techniques, Film::TechniqueImage kind, Techniq
     for (int k = 2; k <= s.maxLength; ++k)
         if (plan.mergeSlot(k) >= 0) req.thumbnails.push_back(Technique::mergeCell(k));
     req.large = large;
-    session.requestTechniqueImages(req);
+    RenderSession session(2);
+    session.requestTechniqueImages(req);  // the request and the target before the scene: from the first iteration on
     session.setTarget(4, 0);
+    session.setScene(scene, s);
     EXPECT_TRUE(session.waitUntilIdle(120));
     Drawn d;
     d.snap = session.snapshot();
