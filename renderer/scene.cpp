@@ -1,6 +1,8 @@
 #include "scene.h"
 #include <embree3/rtcore.h>
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 #include "sphere_intersect.h"
 
 namespace pl {
@@ -250,10 +252,24 @@ void Scene::buildLightSelection() {
     lightCdf_.back() = 1.f;
 }
 
+// Embree's device configuration: its AVX2 kernels at most. On an AVX-512 CPU
+// Embree would pick its AVX-512 ones, which trace these single rays no faster
+// but round differently in the last bits: the same image would differ between
+// AVX2 and AVX-512 machines (and under valgrind, which hides AVX-512).
+// PATHLAB_EMBREE_CONFIG replaces it ("" for Embree's own choice).
+namespace {
+std::string embreeDeviceConfig() {
+    const char* env = std::getenv("PATHLAB_EMBREE_CONFIG");
+    return env ? env : "max_isa=avx2";
+}
+}  // namespace
+
 // The Embree BVH over the triangle meshes and the analytic spheres.
 void Scene::buildBvh() {
     embree_ = std::make_unique<Embree>();
-    embree_->device = rtcNewDevice(nullptr);
+    const std::string config = embreeDeviceConfig();
+    embree_->device = rtcNewDevice(config.empty() ? nullptr : config.c_str());
+    if (!embree_->device) throw std::runtime_error("Embree rejected its device configuration '" + config + "'");
     embree_->scene = rtcNewScene(embree_->device);
     rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST);  // watertight edges: no leaks in corners
     rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_HIGH);

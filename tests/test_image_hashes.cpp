@@ -163,9 +163,10 @@ std::map<std::string, std::string> computeAll() {
     return out;
 }
 
-// Recordings: image_hashes.txt, and the same code recorded on machines whose
-// floating point differs in the last bits (another CPU, another libm):
-// image_hashes-NAME.txt. The bits must equal one recording in full.
+// Recordings: image_hashes.txt, and the same code recorded where the floating
+// point differs in the last bits (another CPU, another libm, Embree's AVX-512
+// kernels with PATHLAB_EMBREE_CONFIG=""): image_hashes-NAME.txt. The bits must
+// equal one recording in full.
 const std::string kDir = std::string(PATHLAB_SOURCE_DIR) + "/tests/data";
 
 std::map<std::string, std::string> readRecording(const std::filesystem::path& file) {
