@@ -286,7 +286,9 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
     if (cosCam <= 0.f) return;
     const float pdfDirW = camera_.pdfDirW(cosCam);
     TechniqueSample c;
-    LentDensities lent(c.densities, ctx.sc.spareDensities, ctx.needDensities || s == 1);
+    // VCM weighs (1,1) from the densities (its merges); BPT by explicitWeightLengthOne.
+    const bool densities = ctx.needDensities || (s == 1 && merging_);
+    LentDensities lent(c.densities, ctx.sc.spareDensities, densities);
     c.st = {s, 1};
     c.px = std::min(int(raster.x), camera_.width() - 1);
     c.py = std::min(int(raster.y), camera_.height() - 1);
@@ -303,6 +305,8 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
         c.unweighted = y.beta * L0->emission * (cosY * pdfDirW / dist2 * invNL);
         pEy = L0->isDelta() ? 0.0 : double(pdfDirW) * cosY / dist2;
         if (lens) pLz = double(emissionPdfTowards(*L0, scene_.bounds(), cosY)) * cosCam / (y.infinite ? 1.f : dist2);
+        if (!merging_)  // k = 1 has no recursion to carry: the explicit weight, written out
+            c.wRecursive = explicitWeightLengthOne(pEy, y.pdfFwd, camera_.lensPdfA(), pLz, lightPaths(), mis_, plan_);
         c.G = cosY * cosCam / dist2;
     } else {
         BsdfEval ey = y.bsdf.evaluate(dirToCam);
@@ -323,7 +327,7 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
                                : scene_.visible(y.p, (s == 1 && L0->isDelta()) ? Vec3(0.f) : y.n, z0, Vec3(0.f));
     // k = 1 always by the definition; the densities of x0 .. x_s.
     PathDensities& d = c.densities;
-    if (ctx.needDensities || s == 1) {
+    if (densities) {
         fillDensities(d, s, 1, ctx);
         d.pE[s - 1] = pEy;
         d.pL[s] = pLz;

@@ -71,6 +71,19 @@ double explicitWeight(const PathDensities& d, int s, const MisConfig& cfg, const
     return 1.0 / sum;
 }
 
+// k = 1, s = 1: explicitWeight's two walks have one step each, to j = 0, (0,2),
+// and to j = 2, (2,0). The same products and quotients in the same order
+// (its factors 1.0 and its multiplicities written out), so the same bits.
+double explicitWeightLengthOne(double pE0, double pL0, double pE1, double pL1, double lightPaths, const MisConfig& cfg,
+                               const TechniquePlan& plan) {
+    double sum = 1.0;
+    const double toEye = pE0 / (pL0 * lightPaths);  // p_0 / p_1
+    if (toEye > 0.0 && std::isfinite(toEye) && plan.active(0, 2)) sum += cfg.mis(toEye);
+    const double toLens = (pL0 * pL1 * lightPaths) / (pL0 * pE1 * lightPaths);  // p_2 / p_1
+    if (toLens > 0.0 && std::isfinite(toLens) && plan.active(2, 0)) sum += cfg.mis(toLens);
+    return 1.0 / sum;
+}
+
 double definitionWeight(const PathDensities& d, int s, const MisConfig& cfg, const TechniquePlan& plan) {
     const int k = d.k();
     bool ok;

@@ -56,6 +56,13 @@ double techniqueDensityLog(const PathDensities& d, int j, bool& possible);
 // walks from s towards both ends multiplying the ratios p_j / p_{j+1}
 // (pbrt-v3 style), so it costs O(distance to the last active technique).
 double explicitWeight(const PathDensities& d, int s, const MisConfig& cfg, const TechniquePlan& plan);
+// explicitWeight() of technique (1,1) on a path of length k = 1 (the light's
+// point y0 seen by the camera point z0), with the same arithmetic on the four
+// densities it reads: pE0 = y0 from the eye side, pL0 = y0's emission density,
+// pE1 = z0's lens density, pL1 = z0 from y0 (0 for a pinhole). Not for a
+// directional light, where (1,1) is impossible.
+double explicitWeightLengthOne(double pE0, double pL0, double pE1, double pL1, double lightPaths, const MisConfig& cfg,
+                               const TechniquePlan& plan);
 // The same from the log densities of every technique, O(k^2): the reference for tests.
 double definitionWeight(const PathDensities& d, int s, const MisConfig& cfg, const TechniquePlan& plan);
 // All p_j (0 where impossible), for the path inspector. Values can over/underflow

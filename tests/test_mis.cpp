@@ -181,7 +181,10 @@ int checkCase(const Case& c, int paths) {
             EXPECT_NEAR(sum, 1.0, 1e-6) << c.scene << " " << techniqueName(tr.st);
             // 2. The ratio walk equals the definition from log densities.
             EXPECT_NEAR(tr.weightExplicit, definitionWeight(d, tr.st.s, cfg, plan), 1e-9);
-            // 3. The recursive weights agree with the explicit ones (full masks).
+            // 3. The recursive weights agree with the explicit ones (full masks); (1,1)'s is the
+            // explicit one written out (explicitWeightLengthOne): the same bits, under any mask.
+            if (tr.st.s == 1 && tr.st.t == 1 && tr.weightRecursive >= 0)
+                EXPECT_EQ(tr.weightRecursive, tr.weightExplicit) << c.scene << " " << heuristicName(c.heuristic);
             if (!tr.visible)
                 EXPECT_EQ(tr.weight, 0.0);
             else if (integ.usesRecursiveMis() && tr.weightRecursive >= 0) {
@@ -254,3 +257,35 @@ INSTANTIATE_TEST_SUITE_P(
     Classroom, MisIdentities,
     ::testing::Combine(::testing::Values("cornell-smallvcm-0", "cornell-smallvcm-3", "veach-mis", "caustic"),
                        ::testing::Values(MisHeuristic::Balance, MisHeuristic::Power, MisHeuristic::Uniform)));
+
+// (1,1) written out: bit for bit explicitWeight's walk over the same densities,
+// for random densities over many decades, every heuristic, with and without
+// (0,2) and (2,0) enabled, through a lens (pL1 > 0) and a pinhole (pL1 = 0).
+TEST(ExplicitWeightLengthOne, SameBitsAsTheWalk) {
+    const Scene scene = scenes::loadScene("furnace:lens=0.1", 16, 16);
+    std::mt19937 g(5);
+    std::uniform_real_distribution<double> decade(-6.0, 6.0);
+    auto density = [&] { return std::pow(10.0, decade(g)); };
+    int compared = 0, withLens = 0;
+    for (const char* mask : {"all", "all,-s0t2", "all,-s2t0", "s1t1"}) {
+        const TechniquePlan plan(scene, 3, TechniqueMask::parse(mask, 3));
+        for (MisHeuristic h : {MisHeuristic::Balance, MisHeuristic::Power, MisHeuristic::Uniform}) {
+            const MisConfig cfg{h};
+            for (int n = 0; n < 500; ++n) {
+                PathDensities d;
+                d.pL = {density(), n % 3 == 0 ? 0.0 : density()};
+                d.pE = {n % 5 == 0 ? 0.0 : density(), density()};
+                d.delta = {0, 0};
+                d.lightPaths = 256.0 * 256.0;
+                const double w = explicitWeight(d, 1, cfg, plan);
+                EXPECT_EQ(explicitWeightLengthOne(d.pE[0], d.pL[0], d.pE[1], d.pL[1], d.lightPaths, cfg, plan), w)
+                    << mask << " " << heuristicName(h) << " pL " << d.pL[0] << " " << d.pL[1] << " pE " << d.pE[0]
+                    << " " << d.pE[1];
+                ++compared;
+                withLens += d.pL[1] > 0.0 && w < 1.0;
+            }
+        }
+    }
+    EXPECT_EQ(compared, 4 * 3 * 500);
+    EXPECT_GT(withLens, 1000);
+}
