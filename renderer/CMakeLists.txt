@@ -18,6 +18,13 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(pathlab_renderer PRIVATE -Wno-restrict)
   endif()
+  # GCC clears a new path vertex, hit or technique sample (a few hundred bytes of
+  # fixed size) with `rep stos`, whose start-up costs more than the clearing on
+  # today's x86 cores: 16-byte stores in a loop up to 512 bytes, memset() above.
+  # Only how zeros are stored changes: the same image bits (test_image_hashes).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    target_compile_options(pathlab_renderer PRIVATE -mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
+  endif()
 endif()
 # Profile-guided optimisation (GCC; scripts/build.sh): "generate" instruments the
 # library, a training render writes its branch and call counts to
