@@ -22,9 +22,15 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_
   # fixed size) with `rep stos`, whose start-up costs more than the clearing on
   # today's x86 cores: 16-byte stores in a loop up to 512 bytes, memset() above.
   # Only how zeros are stored changes: the same image bits (test_image_hashes).
+  set(codegen "")
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-    target_compile_options(pathlab_renderer PRIVATE -mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
+    set(codegen -mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
   endif()
+  target_compile_options(pathlab_renderer PRIVATE ${codegen})
+  set_target_properties(pathlab_renderer PROPERTIES PATHLAB_CODEGEN_OPTIONS "${codegen}")  # for the link-time code
+endif()
+if(PATHLAB_LTO)
+  target_compile_options(pathlab_renderer PRIVATE -flto=auto -ffat-lto-objects)
 endif()
 # Profile-guided optimisation (GCC; scripts/build.sh): "generate" instruments the
 # library, a training render writes its branch and call counts to
