@@ -44,26 +44,20 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-# Link-time optimisation of renderer/ into the two programs that render for
-# people (GCC, Release): pathlab and pathlab-bench inline across the renderer's
-# files (the shadow rays into the connections, the BSDFs into the walk). The
-# same arithmetic, so the same image bits (x86-64's baseline has no FMA to
-# contract into; test_cli_end_to_end compares the program's images with the
-# library's bit for bit). The renderer's objects are fat (ordinary code too):
-# the tests link that, without a link-time optimisation each.
+# Link-time optimisation of renderer/ into every program that links it (GCC,
+# Release): inlining across the renderer's files (the shadow rays into the
+# connections, the BSDFs into the walk). The same arithmetic, so the same image
+# bits (x86-64's baseline has no FMA to contract into; the image-hash tests
+# run on the optimised code).
 set(PATHLAB_LTO OFF)
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT PATHLAB_SANITIZE
    AND NOT PATHLAB_TSAN AND NOT PATHLAB_PROFILE_MODE STREQUAL "generate")
   set(PATHLAB_LTO ON)
-  set(CMAKE_AR "${CMAKE_CXX_COMPILER_AR}")  # gcc-ar: an archive index that sees the fat objects
-  set(CMAKE_RANLIB "${CMAKE_CXX_COMPILER_RANLIB}")
-endif()
-function(pathlab_link_renderer_optimised target)
-  if(PATHLAB_LTO)
-    get_target_property(codegen pathlab_renderer PATHLAB_CODEGEN_OPTIONS)
-    target_link_options(${target} PRIVATE -flto=auto ${codegen})
+  if(CMAKE_CXX_COMPILER_AR AND CMAKE_CXX_COMPILER_RANLIB)  # gcc-ar: an archive index of the LTO objects
+    set(CMAKE_AR "${CMAKE_CXX_COMPILER_AR}")
+    set(CMAKE_RANLIB "${CMAKE_CXX_COMPILER_RANLIB}")
   endif()
-endfunction()
+endif()
 
 add_subdirectory(renderer)
 add_subdirectory(io)

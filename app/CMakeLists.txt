@@ -2,7 +2,6 @@
 add_executable(pathlab main.cpp parse_values.cpp render_flags.cpp render_command.cpp inspect_command.cpp scenes_command.cpp
                reference_command.cpp converge_command.cpp stress_command.cpp pixel_command.cpp progress_line.cpp)
 target_link_libraries(pathlab PRIVATE pathlab_scenes pathlab_analysis pathlab_io pathlab_renderer CLI11::CLI11 nlohmann_json::nlohmann_json)
-pathlab_link_renderer_optimised(pathlab)
 set_target_properties(pathlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The GUI (`pathlab gui`, `pathlab screenshot`): app/gui_*.cpp and app/screenshot_*.cpp.
 if(TARGET pathlab_viz)

@@ -5,5 +5,4 @@ target_link_libraries(pathlab_bench PUBLIC pathlab_scenes pathlab_analysis pathl
 target_include_directories(pathlab_bench PUBLIC ${CMAKE_SOURCE_DIR})
 add_executable(pathlab-bench bench_smallvcm.cpp)
 target_link_libraries(pathlab-bench PRIVATE pathlab_bench CLI11::CLI11)
-pathlab_link_renderer_optimised(pathlab-bench)
 set_target_properties(pathlab-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -27,10 +27,10 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_
     set(codegen -mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
   endif()
   target_compile_options(pathlab_renderer PRIVATE ${codegen})
-  set_target_properties(pathlab_renderer PROPERTIES PATHLAB_CODEGEN_OPTIONS "${codegen}")  # for the link-time code
-endif()
-if(PATHLAB_LTO)
-  target_compile_options(pathlab_renderer PRIVATE -flto=auto -ffat-lto-objects)
+  if(PATHLAB_LTO)  # CMakeLists.txt: the code is generated at the link, with the same options
+    target_compile_options(pathlab_renderer PRIVATE -flto=auto)
+    target_link_options(pathlab_renderer INTERFACE -flto=auto ${codegen})
+  endif()
 endif()
 # Profile-guided optimisation (GCC; scripts/build.sh): "generate" instruments the
 # library, a training render writes its branch and call counts to

@@ -273,12 +273,16 @@ void RenderSession::publish(bool withTechniques) {
     {
         std::lock_guard lk(mutex_);
         reference = reference_;
-        if ((referenceChanged_ && !keepHistory_) ||
-            clearHistory_)  // a new reference: the old curves measured something else
-            history_ = std::make_shared<std::vector<ErrorCurve>>();
-        if (referenceChanged_) curve_ = {};  // its points so far were against the old reference
-        referenceChanged_ = keepHistory_ = clearHistory_ = false;
-        if (restoredHistory_) history_ = std::move(restoredHistory_);
+        // A restart or reset still to come archives the running curve first
+        // (run()): the curves' commands wait for the publish after it.
+        if (!restart_ && !resetRequested_) {
+            if ((referenceChanged_ && !keepHistory_) ||
+                clearHistory_)  // a new reference: the old curves measured something else
+                history_ = std::make_shared<std::vector<ErrorCurve>>();
+            if (referenceChanged_) curve_ = {};  // its points so far were against the old reference
+            referenceChanged_ = keepHistory_ = clearHistory_ = false;
+            if (restoredHistory_) history_ = std::move(restoredHistory_);
+        }
         request = request_;
         requestChanged_ = false;
         budget = lightVertexBudget_;

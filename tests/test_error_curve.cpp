@@ -39,6 +39,7 @@ std::shared_ptr<const SessionSnapshot> renderTo(RenderSession& session, int spp)
     EXPECT_TRUE(session.waitUntilIdle(300));
     auto snap = session.snapshot();
     session.setPaused(true);
+    EXPECT_TRUE(session.waitUntilIdle(300));  // the pause published before the next commands
     return snap;
 }
 

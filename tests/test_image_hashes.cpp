@@ -1,6 +1,7 @@
 // What a restructuring of the renderer must not change: for a fixed list of
 // configurations (every classroom scene x PT / LT / BPT x balance / power /
-// uniform, technique masks, Russian roulette, explicit MIS, a thin lens; 2 spp
+// uniform, technique masks, Russian roulette, explicit MIS, connection
+// roulette, a thin lens; 2 spp
 // at 96x96, seed 5), a hash of the float image, of every technique image, and
 // of the path records of a few samples, compared with tests/data/image_hashes*.txt.
 // The same bits, not "within tolerance". After a change that is meant to alter
@@ -46,7 +47,8 @@ struct Config {
         std::ostringstream o;
         o << scene << " " << algorithmName(settings.algorithm) << ":" << heuristicName(settings.heuristic)
           << " mask=" << settings.techniques << (settings.russianRoulette ? " rr" : "")
-          << (settings.explicitMis ? " explicit" : "");
+          << (settings.explicitMis ? " explicit" : "")
+          << (settings.connectionRoulette > 0.0 ? " connection-rr=" + std::to_string(settings.connectionRoulette) : "");
         return o.str();
     }
 };
@@ -54,7 +56,7 @@ struct Config {
 std::vector<Config> configurations() {
     std::vector<Config> out;
     auto add = [&](const std::string& scene, Algorithm a, MisHeuristic h, const std::string& mask = "all",
-                   bool rr = false, bool explicitMis = false) {
+                   bool rr = false, bool explicitMis = false, double connectionRoulette = 0.0) {
         Config c{scene, {}};
         c.settings.algorithm = a;
         c.settings.heuristic = h;
@@ -63,6 +65,7 @@ std::vector<Config> configurations() {
         c.settings.techniques = mask;
         c.settings.russianRoulette = rr;
         c.settings.explicitMis = explicitMis;
+        c.settings.connectionRoulette = connectionRoulette;
         out.push_back(c);
     };
     std::vector<std::string> scenes;
@@ -77,6 +80,7 @@ std::vector<Config> configurations() {
         for (Algorithm a : {Algorithm::PT, Algorithm::LT, Algorithm::BPT}) add(s, a, MisHeuristic::Power, "all", true);
         add(s, Algorithm::BPT, MisHeuristic::Balance, "all", false, true);
         add(s, Algorithm::BPT, MisHeuristic::Power, "all,-s1t2", true);
+        for (Algorithm a : {Algorithm::PT, Algorithm::BPT}) add(s, a, MisHeuristic::Power, "all", true, false, 0.3);
     }
     return out;
 }
