@@ -82,10 +82,6 @@ void Film::addOwnPixel(const Contribution& c) {
     if (techniqueImages_ && c.slot >= 0) addTechnique(c.slot, p, c.weighted, c.unweighted, c.weight);
 }
 
-Splat Film::toSplat(const Contribution& c) const {
-    return {uint32_t(size_t(c.y) * width_ + c.x), int32_t(c.slot), c.weighted, c.unweighted, c.weight};
-}
-
 void Film::addSplats(const std::vector<Splat>& splats, size_t begin, size_t end) {
     for (const Splat& s : splats) {
         if (s.pixel < begin || s.pixel >= end) continue;

@@ -58,7 +58,14 @@ public:
     // too for a pixel outside the film.
     bool accept(const Contribution& c);
     void addOwnPixel(const Contribution& c);  // an accepted t >= 2 contribution
-    Splat toSplat(const Contribution& c) const;
+    // Fills s, in place (a Splat built elsewhere and copied in stalls the copy's loads).
+    void toSplat(const Contribution& c, Splat& s) const {
+        s.pixel = uint32_t(size_t(c.y) * width_ + c.x);
+        s.slot = int32_t(c.slot);
+        s.weighted = c.weighted;
+        s.unweighted = c.unweighted;
+        s.weight = c.weight;
+    }
     // Adds, in their order, the splats that land in pixels [begin, end); the
     // caller makes sure no other thread writes those pixels meanwhile.
     void addSplats(const std::vector<Splat>& splats, size_t begin, size_t end);

@@ -49,7 +49,7 @@ public:
     void add(const Contribution& c) override {
         if (!film_.accept(c)) return;
         if (c.splat)
-            splats_.push_back(film_.toSplat(c));
+            film_.toSplat(c, splats_.emplace_back());
         else
             film_.addOwnPixel(c);
     }
