@@ -78,7 +78,8 @@ void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, Contr
                 observer,
                 !recursive_ || observer != nullptr,
                 merging_ ? merging_->recursiveMis() : recursiveMis_,
-                rouletteRng ? &*rouletteRng : nullptr};
+                rouletteRng ? &*rouletteRng : nullptr,
+                observer || merging_ ? nullptr : &sc.pending};  // merges add at once: no batch before them
 
     // With merging the pixel's light subpath is the stored one (the same random
     // numbers), unless t = 0 needs its segments: then it is walked again.
@@ -100,6 +101,7 @@ void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, Contr
         const Vec2 u = connRng.next2D();  // drawn even when y_{s-1} cannot connect
         splatToCamera(s, u.x, u.y, ctx);
     }
+    if (ctx.pending && (!sc.callerFlushes || sc.pending.full())) sc.pending.flush(scene_);
     if (merging_) merging_->merge(px, py, sc.eye, sink, sc.mergeFound, sc.spareDensities, observer);
     if (observer) observer->subpaths(sc.light, sc.eye);
 }
@@ -203,7 +205,7 @@ void BidirectionalIntegrator::walkFromEye(Sampler& rng, Context& ctx) const {
 // ---------------------------------------------------------------------------
 // The combination: w (recursive, or explicit by the definition) times f/p to
 // the film, and every number to the observer.
-void BidirectionalIntegrator::combine(TechniqueSample& c, Context& ctx) const {
+void BidirectionalIntegrator::combine(TechniqueSample& c, Context& ctx, int ray) const {
     double wExplicit = -1.0;
     if (c.haveDensities)
         wExplicit = merging_ ? merging_->weights().connection(c.densities, c.st.s)
@@ -220,7 +222,9 @@ void BidirectionalIntegrator::combine(TechniqueSample& c, Context& ctx) const {
     out.weight = float(w);
     out.weighted = out.unweighted * float(w);
     out.splat = c.st.t <= 1;
-    if (c.visible && c.inClass && !isBlack(out.unweighted)) ctx.sink.add(out);
+    const bool adds = c.visible && c.inClass && !isBlack(out.unweighted);
+    if (ctx.pending) return ctx.pending->add(ctx.sink, out, ray, adds);  // no observer: nothing more
+    if (adds) ctx.sink.add(out);
     if (ctx.observer) ctx.observer->technique(c, out, w, wExplicit);
 }
 

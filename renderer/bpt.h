@@ -24,6 +24,7 @@
 #include "path_expression.h"
 #include "path_record.h"
 #include "path_vertex.h"
+#include "pending_contributions.h"
 #include "random_walk.h"
 #include "render_settings.h"
 #include "sampler.h"
@@ -45,6 +46,8 @@ public:
         uint64_t rays = 0;                   // every ray: the walks' closest hits and the connections' visibility
         uint64_t shadowRays = 0;             // of those, the connections' visibility rays
         PathDensities spareDensities;        // storage a technique's densities borrow (no allocation per sample)
+        PendingContributions pending;        // contributions waiting for their shadow rays (no observer)
+        bool callerFlushes = false;          // sample() leaves them for flush() until enough wait
         std::vector<uint32_t> mergeFound;    // the light vertices a merge query found
     };
 
@@ -71,6 +74,9 @@ public:
                 PathRecord* record = nullptr) const;
     void sample(int x, int y, uint64_t sampleIndex, ContributionSink& sink, Scratch& scratch,
                 SampleObserver* observer) const;
+    // Traces the shadow rays still waiting in `scratch` and adds their contributions
+    // (needed after sample() only with Scratch::callerFlushes).
+    void flush(Scratch& scratch) const { scratch.pending.flush(scene_); }
 
 private:
     struct Context;  // one sample's pixel, memory, sink and observer
@@ -93,8 +99,11 @@ private:
     bool traceShadowRay(TechniqueSample& c, Context& ctx) const;
     // The image's mean pixel luminance from a few fixed samples (connection roulette's scale).
     double estimateMeanPixel() const;
-    // The combination: the MIS weight, the film, the observer.
-    void combine(TechniqueSample& c, Context& ctx) const;
+    // c's visibility: its segment a - b queued in the sample's batch (returns its
+    // index), or traced now (with an observer, or vertex merging: returns -1).
+    int shadowRay(TechniqueSample& c, const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb, Context& ctx) const;
+    // The combination: the MIS weight, the film (after the shadow ray `ray`, if queued), the observer.
+    void combine(TechniqueSample& c, Context& ctx, int ray = -1) const;
 
     // pL / pE of x0..xk from the two subpaths (path_densities.cpp).
     void fillDensities(PathDensities& d, int s, int t, const Context& ctx) const;

@@ -11,9 +11,10 @@ struct BidirectionalIntegrator::Context {
     Scratch& sc;
     ContributionSink& sink;
     SampleObserver* observer;
-    bool needDensities;       // the explicit weights are used, or an observer shows the densities
-    const RecursiveMis& mis;  // BPT's, or vertex merging's with this iteration's eta
-    Sampler* roulette;        // connection roulette's random numbers (their own stream), or null: off
+    bool needDensities;             // the explicit weights are used, or an observer shows the densities
+    const RecursiveMis& mis;        // BPT's, or vertex merging's with this iteration's eta
+    Sampler* roulette;              // connection roulette's random numbers (their own stream), or null: off
+    PendingContributions* pending;  // shadow rays batched (shadow_batch.h), or null: each traced at once
 };
 
 // A technique's densities use the scratch's vectors while it runs (they keep

@@ -27,6 +27,13 @@ inline bool BidirectionalIntegrator::traceShadowRay(TechniqueSample& c, Context&
     return true;
 }
 
+int BidirectionalIntegrator::shadowRay(TechniqueSample& c, const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb,
+                                       Context& ctx) const {
+    if (ctx.pending) return ctx.pending->shadows().add(scene_, a, na, b, nb);
+    c.visible = scene_.visible(a, na, b, nb);
+    return -1;
+}
+
 // s = 0: the eye subpath z0 .. z_{t-1} hit an emitting surface at z = x0 by itself.
 void BidirectionalIntegrator::eyeHitsLight(int t, const Vec3& dir, const PathVertex& prev, Context& ctx) const {
     const int k = t - 1;
@@ -177,9 +184,13 @@ void BidirectionalIntegrator::nextEventEstimation(Sampler& rng, int t, Context& 
     const double pL1 = double(is.emissionPdfW / is.emissionPosPdf) * std::abs(glm::dot(z.n, is.dirToLight)) / dist2;
     const double revZ = double(ez.pdfRev) * cz;
     c.wRecursive = ctx.mis.lightSample(pE0, pDirect0, pEmit0, pL1, revZ, z);
-    if (traceShadowRay(c, ctx))
-        c.visible = finiteL ? scene_.visible(z.p, z.n, is.position, L.isDelta() ? Vec3(0.f) : is.normal)
-                            : scene_.unoccluded(z.p, z.n, is.dirToLight);
+    int ray = -1;
+    if (traceShadowRay(c, ctx)) {
+        if (finiteL)
+            ray = shadowRay(c, z.p, z.n, is.position, L.isDelta() ? Vec3(0.f) : is.normal, ctx);
+        else
+            c.visible = scene_.unoccluded(z.p, z.n, is.dirToLight);
+    }
     if (ctx.needDensities) {
         PathDensities& d = c.densities;
         fillDensities(d, 1, t, ctx);
@@ -205,7 +216,7 @@ void BidirectionalIntegrator::nextEventEstimation(Sampler& rng, int t, Context& 
         c.factor(FactorKind::InvPick, Rgb(1.f / pick));
         c.factor(FactorKind::InvPdfLight, Rgb(1.f / (finiteL ? is.directPdfW * is.cosAtLight / dist2 : is.directPdfW)));
     }
-    combine(c, ctx);
+    combine(c, ctx, ray);
 }
 
 // s, t >= 2: connect y = y_{s-1} and z = z_{t-1} by a segment.
@@ -233,7 +244,7 @@ void BidirectionalIntegrator::connectVertices(int s, int t, Context& ctx) const 
     const double pLz = double(ey.pdfFwd) * cy * std::abs(glm::dot(z.n, dir)) / dist2;  // z from the light side
     const double revY = double(ey.pdfRev) * cy, revZ = double(ez.pdfRev) * cz;
     c.wRecursive = ctx.mis.connection(pEy, revY, y, pLz, revZ, z);
-    if (traceShadowRay(c, ctx)) c.visible = scene_.visible(z.p, z.n, y.p, y.n);
+    const int ray = traceShadowRay(c, ctx) ? shadowRay(c, z.p, z.n, y.p, y.n, ctx) : -1;
     if (ctx.needDensities) {
         PathDensities& pd = c.densities;
         fillDensities(pd, s, t, ctx);
@@ -259,7 +270,7 @@ void BidirectionalIntegrator::connectVertices(int s, int t, Context& ctx) const 
         c.factor(FactorKind::FsEye, ez.f);
         c.factor(FactorKind::EyeThroughput, z.beta);
     }
-    combine(c, ctx);
+    combine(c, ctx, ray);
 }
 
 // t = 1: connect y = y_{s-1} to a point z0 sampled on the lens; the sample
@@ -322,9 +333,13 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
         c.G = ey.cosGen * cosCam / dist2;
     }
     if (ctx.observer) splatFactors(c, y, L0, pdfDirW / cosCam);
-    if (traceShadowRay(c, ctx))
-        c.visible = y.infinite ? !scene_.occluded(z0, -dirToCam, 0.f, kInf)
-                               : scene_.visible(y.p, (s == 1 && L0->isDelta()) ? Vec3(0.f) : y.n, z0, Vec3(0.f));
+    int ray = -1;
+    if (traceShadowRay(c, ctx)) {
+        if (y.infinite)
+            c.visible = !scene_.occluded(z0, -dirToCam, 0.f, kInf);
+        else
+            ray = shadowRay(c, y.p, (s == 1 && L0->isDelta()) ? Vec3(0.f) : y.n, z0, Vec3(0.f), ctx);
+    }
     // k = 1 always by the definition; the densities of x0 .. x_s.
     PathDensities& d = c.densities;
     if (densities) {
@@ -343,7 +358,7 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
     }
     c.from = y.p;
     c.to = z0;
-    combine(c, ctx);
+    combine(c, ctx, ray);
 }
 
 // The factors of a t = 1 splat: f/p = beta(y) [Le or fs(y)] G We / (p_A(z0) N_L),

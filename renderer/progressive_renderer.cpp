@@ -47,11 +47,13 @@ void ProgressiveRenderer::renderIteration() {
     arena_->execute([&] {
         tbb::parallel_for(0, splats_.count(), [&](int tile) {
             auto& sc = scratch.local();
+            sc.callerFlushes = true;  // the tile's shadow rays in full packets (shadow_batch.h)
             TileSink sink(film_, splats_.splats(tile));
             for (int y = splats_.firstRow(tile); y < splats_.endRow(tile); ++y) {
-                if (cancel_.load(std::memory_order_relaxed)) return;
+                if (cancel_.load(std::memory_order_relaxed)) break;
                 for (int x = 0; x < w; ++x) integrator_.sample(x, y, sampleIndex, sink, sc);
             }
+            integrator_.flush(sc);  // before `sink` goes
         });
     });
     for (auto& sc : scratch) {

@@ -80,13 +80,18 @@ void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
     rh->hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
 }
 
+// For single rays and packets (ShadowBatch traces eight at a time): lane i of N.
 void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
-    if (!args->valid[0]) return;
     auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
     const Sphere& s = spheres[args->primID];
-    RTCRay* ray = reinterpret_cast<RTCRay*>(args->ray);
-    const Vec3 o(ray->org_x, ray->org_y, ray->org_z), d(ray->dir_x, ray->dir_y, ray->dir_z);
-    if (blocks(s, o, d, ray->tnear, ray->tfar)) ray->tfar = -INFINITY;
+    RTCRayN* ray = args->ray;
+    const unsigned N = args->N;
+    for (unsigned i = 0; i < N; ++i) {
+        if (!args->valid[i]) continue;
+        const Vec3 o(RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i), RTCRayN_org_z(ray, N, i));
+        const Vec3 d(RTCRayN_dir_x(ray, N, i), RTCRayN_dir_y(ray, N, i), RTCRayN_dir_z(ray, N, i));
+        if (blocks(s, o, d, RTCRayN_tnear(ray, N, i), RTCRayN_tfar(ray, N, i))) RTCRayN_tfar(ray, N, i) = -INFINITY;
+    }
 }
 
 void sphereBounds(const RTCBoundsFunctionArguments* args) {
@@ -471,17 +476,30 @@ bool Scene::segmentClear(const Vec3& a, const Vec3& na, const Vec3& dir, float t
 }
 
 // max |p_i| of each end once: for its ray epsilon and for its grazing test.
-bool Scene::visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const {
+Scene::Segment Scene::shadowSegment(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb, Vec3& dir,
+                                    float& tMin, float& tMax) const {
     Vec3 d = b - a;
     float len = glm::length(d);
-    if (!(len > 0.f)) return true;
+    if (!(len > 0.f)) return Segment::Trivial;
     const float ma = maxAbs(a), mb = maxAbs(b);
     const float ea = rayEpsilonAt(ma), eb = rayEpsilonAt(mb);
-    if (len <= ea + eb) return true;
-    const Vec3 dir = d / len;
-    const bool grazingA = grazing(ma, na, dir), grazingB = grazing(mb, nb, -dir);
-    if (!grazingA && !grazingB) return !occluded(a, dir, ea, len - eb);
-    return segmentClear(a, na, dir, ea, len - eb, b, nb, grazingA, grazingB);
+    if (len <= ea + eb) return Segment::Trivial;
+    dir = d / len;
+    tMin = ea;
+    tMax = len - eb;
+    return grazing(ma, na, dir) || grazing(mb, nb, -dir) ? Segment::Grazing : Segment::Ray;
+}
+
+bool Scene::visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const {
+    Vec3 dir;
+    float t0, t1;
+    switch (shadowSegment(a, na, b, nb, dir, t0, t1)) {
+    case Segment::Trivial: return true;
+    case Segment::Ray: return !occluded(a, dir, t0, t1);
+    case Segment::Grazing: break;
+    }
+    const float ma = maxAbs(a), mb = maxAbs(b);
+    return segmentClear(a, na, dir, t0, t1, b, nb, grazing(ma, na, dir), grazing(mb, nb, -dir));
 }
 
 bool Scene::unoccluded(const Vec3& p, const Vec3& n, const Vec3& dir) const {

@@ -83,6 +83,12 @@ public:
     // the camera, a point light), with the rule of intersect() above at both ends (no
     // shadow acne under grazing light); any other surface still blocks the segment.
     bool visible(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) const;
+    // visible()'s set-up of the segment a - b: Trivial (too short to hold anything: visible),
+    // Ray (one occlusion ray decides: from a along dir over (tMin, tMax); ShadowBatch traces
+    // these in packets) or Grazing (an end may meet its own surface: visible() itself).
+    enum class Segment { Trivial, Ray, Grazing };
+    Segment shadowSegment(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb, Vec3& dir, float& tMin,
+                          float& tMax) const;
     // The ray from the surface point p (normal n) in the unit direction dir to infinity is
     // free (infinite lights), with the same rule at p.
     bool unoccluded(const Vec3& p, const Vec3& n, const Vec3& dir) const;
