@@ -68,6 +68,7 @@ void BidirectionalIntegrator::sample(int px, int py, uint64_t sampleIndex, Contr
     Sampler lightRng(settings_.sampler, settings_.seed, pixel, sampleIndex, Stream::Light);
     Sampler eyeRng(settings_.sampler, settings_.seed, pixel, sampleIndex, Stream::Eye);
     Sampler connRng(settings_.sampler, settings_.seed, pixel, sampleIndex, Stream::Connect);
+    if (observer && !sc.pending.empty()) sc.pending.flush(scene_);  // earlier samples' first
     std::optional<Sampler> rouletteRng;  // its own stream, only when connection roulette is on
     if (roulette_.enabled())
         rouletteRng.emplace(SamplerKind::Independent, settings_.seed, pixel, sampleIndex, Stream::Roulette);

@@ -1,5 +1,5 @@
-// Contributions that wait for their shadow rays. Without an observer, a
-// technique hands its contribution here with the index of its segment in a
+// Contributions that wait for their shadow rays. Without an observer (and
+// without vertex merging), a technique hands its contribution here with the index of its segment in a
 // ShadowBatch; flush() traces the batch and adds the visible ones to their
 // sinks in the order they were made: the same sums, bit for bit, as adding
 // each at once. Contributions without a shadow ray (s = 0, t = 0, or rays
@@ -21,6 +21,7 @@ public:
     }
     // Enough waiting to fill several packets (or to bound the memory): time to flush.
     bool full() const { return shadows_.rays() >= 64 || items_.size() >= 512; }
+    bool empty() const { return items_.empty() && shadows_.empty(); }
     void flush(const Scene& scene) {
         shadows_.trace(scene);
         for (const Item& i : items_)

@@ -16,6 +16,7 @@ struct Scene::Embree {
     // A few spheres are tested by intersect() and occluded() themselves, after
     // (before) the BVH: cheaper than Embree's user-geometry callbacks.
     bool directSpheres = false;
+    bool packets8 = false;  // the device traces 8-wide packets natively (rtcOccluded8)
     unsigned sphereGeomId = RTC_INVALID_GEOMETRY_ID;
     ~Embree() {
         if (scene) rtcReleaseScene(scene);
@@ -61,23 +62,29 @@ constexpr size_t kDirectSpheres = 8;
 using sphere::blocks;
 using sphere::nearest;
 
-// Ray-sphere in double precision (robust for large spheres and origins inside).
+// Ray-sphere in double precision (robust for large spheres and origins inside),
+// for single rays and packets (the bench's stream queries): lane i of N.
 void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
-    if (!args->valid[0]) return;
     auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
     const Sphere& s = spheres[args->primID];
-    RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
-    RTCRay& ray = rh->ray;
-    const Vec3 o(ray.org_x, ray.org_y, ray.org_z), d(ray.dir_x, ray.dir_y, ray.dir_z);
-    if (!nearest(s, o, d, ray.tnear, ray.tfar)) return;
-    glm::dvec3 n = glm::normalize(glm::dvec3(o) + glm::dvec3(d) * double(ray.tfar) - glm::dvec3(s.center));
-    rh->hit.Ng_x = float(n.x);
-    rh->hit.Ng_y = float(n.y);
-    rh->hit.Ng_z = float(n.z);
-    rh->hit.u = rh->hit.v = 0.f;
-    rh->hit.primID = args->primID;
-    rh->hit.geomID = args->geomID;
-    rh->hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    const unsigned N = args->N;
+    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, N);
+    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, N);
+    for (unsigned i = 0; i < N; ++i) {
+        if (!args->valid[i]) continue;
+        const Vec3 o(RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i), RTCRayN_org_z(ray, N, i));
+        const Vec3 d(RTCRayN_dir_x(ray, N, i), RTCRayN_dir_y(ray, N, i), RTCRayN_dir_z(ray, N, i));
+        float& tfar = RTCRayN_tfar(ray, N, i);
+        if (!nearest(s, o, d, RTCRayN_tnear(ray, N, i), tfar)) continue;
+        glm::dvec3 n = glm::normalize(glm::dvec3(o) + glm::dvec3(d) * double(tfar) - glm::dvec3(s.center));
+        RTCHitN_Ng_x(hit, N, i) = float(n.x);
+        RTCHitN_Ng_y(hit, N, i) = float(n.y);
+        RTCHitN_Ng_z(hit, N, i) = float(n.z);
+        RTCHitN_u(hit, N, i) = RTCHitN_v(hit, N, i) = 0.f;
+        RTCHitN_primID(hit, N, i) = args->primID;
+        RTCHitN_geomID(hit, N, i) = args->geomID;
+        RTCHitN_instID(hit, N, i, 0) = RTC_INVALID_GEOMETRY_ID;
+    }
 }
 
 // For single rays and packets (ShadowBatch traces eight at a time): lane i of N.
@@ -275,6 +282,7 @@ void Scene::buildBvh() {
     const std::string config = embreeDeviceConfig();
     embree_->device = rtcNewDevice(config.empty() ? nullptr : config.c_str());
     if (!embree_->device) throw std::runtime_error("Embree rejected its device configuration '" + config + "'");
+    embree_->packets8 = rtcGetDeviceProperty(embree_->device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) != 0;
     embree_->scene = rtcNewScene(embree_->device);
     rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST);  // watertight edges: no leaks in corners
     rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_HIGH);
@@ -409,6 +417,8 @@ bool Scene::occluded(const Vec3& o, const Vec3& d, float tMin, float tMax) const
 RTCSceneTy* Scene::embreeScene() const { return embree_->scene; }
 
 bool Scene::directSpheres() const { return embree_->directSpheres; }
+
+bool Scene::rayPackets8() const { return embree_->packets8; }
 
 bool Scene::directSphereNearest(const Vec3& o, const Vec3& d, float tMin, float& tFar) const {
     bool hit = false;

@@ -107,6 +107,8 @@ public:
     // A few spheres are not in that scene: intersect() and occluded() test
     // them directly after (before) the BVH. A bare loop does the same with these.
     bool directSpheres() const;
+    // Embree traces packets of eight rays natively here (else ShadowBatch casts single rays).
+    bool rayPackets8() const;
     bool directSphereNearest(const Vec3& o, const Vec3& d, float tMin, float& tFar) const;  // shortens tFar
     bool directSphereBlocks(const Vec3& o, const Vec3& d, float tMin, float tMax) const;
 

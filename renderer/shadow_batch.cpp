@@ -1,6 +1,17 @@
 #include "shadow_batch.h"
+#include <embree3/rtcore.h>
 
 namespace pl {
+
+struct ShadowBatch::Packet {
+    RTCRay8 rays;
+    alignas(32) int valid[8];
+};
+
+ShadowBatch::ShadowBatch() = default;
+ShadowBatch::~ShadowBatch() = default;
+ShadowBatch::ShadowBatch(const ShadowBatch&) = default;
+ShadowBatch& ShadowBatch::operator=(const ShadowBatch&) = default;
 
 int ShadowBatch::add(const Scene& scene, const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb) {
     Vec3 dir;
@@ -39,16 +50,18 @@ int ShadowBatch::add(const Scene& scene, const Vec3& a, const Vec3& na, const Ve
 
 // A packet costs about as much as three single rays, whatever its lanes hold:
 // full packets as they are, the last one with its unused lanes off, or its
-// rays one by one (rtcOccluded1) when there are fewer than three.
+// rays one by one (rtcOccluded1) when there are fewer than three (or the
+// device has no native 8-wide packets).
 void ShadowBatch::trace(const Scene& scene) {
     if (rays_ == 0) return;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     const size_t n = size_t(rays_ + 7) / 8;
+    const bool packets = scene.rayPackets8();
     for (size_t i = 0; i < n; ++i) {
         Packet& p = packets_[i];
         const int used = i + 1 < n ? 8 : rays_ - int(8 * i);
-        if (used < 3) {
+        if (used < 3 || !packets) {
             for (int j = 0; j < used; ++j) {
                 RTCRay r{p.rays.org_x[j],
                          p.rays.org_y[j],

@@ -6,9 +6,13 @@
 // packets, single rays), the batch reused after clear(). Three scenes: SmallVCM's
 // Cornell box (its sphere tested directly), twelve spheres in a box (the
 // spheres in Embree's user geometry, whose occlusion callback then sees
-// packets) and the grazing-light stress scene. Both answers must occur often,
-// so that a batch answering "visible" (or "blocked") throughout fails.
+// packets) and the grazing-light stress scene. Both answers must occur often
+// among the segments that went to Embree, so that packets answering "visible"
+// (or "blocked") throughout fail. The
+// spheres' closest-hit callback, too, must answer a packet lane by lane as it
+// answers single rays (the bench's stream queries may hand it packets).
 #include <gtest/gtest.h>
+#include <embree3/rtcore.h>
 #include "renderer/rng.h"
 #include "renderer/shadow_batch.h"
 #include "scenes/scene_builder.h"
@@ -29,10 +33,11 @@ Vec3 unitVector(CounterRng& rng) {
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-// A random end: on a surface (seen from a point in the scene's bounds), or in the air.
+// A random end: on a surface (seen from a point in the scene's bounds, or a
+// little beyond: outside a box, its walls block), or in the air.
 End randomEnd(const Scene& sc, CounterRng& rng) {
     const BoundingSphere& b = sc.bounds();
-    const Vec3 o = b.center + unitVector(rng) * (0.6f * b.radius * rng.next());
+    const Vec3 o = b.center + unitVector(rng) * (1.2f * b.radius * rng.next());
     if (rng.next() < 0.25f) return {o, Vec3(0.f)};
     Hit h;
     if (!sc.intersect(o, unitVector(rng), 0.f, INFINITY, h)) return {o, Vec3(0.f)};
@@ -53,7 +58,8 @@ std::pair<End, End> randomSegment(const Scene& sc, CounterRng& rng) {
 }
 
 struct Tally {
-    int segments = 0, mismatches = 0, visible = 0, blocked = 0;
+    int segments = 0, mismatches = 0;
+    int traced = 0, visible = 0, blocked = 0;  // the segments that went to Embree
 };
 
 Tally compare(const Scene& sc, uint64_t seed, int batches) {
@@ -76,8 +82,11 @@ Tally compare(const Scene& sc, uint64_t seed, int batches) {
             const auto& [a, b] = segs[size_t(i)];
             const bool expected = sc.visible(a.p, a.n, b.p, b.n);
             t.mismatches += batch.visible(index[size_t(i)]) != expected;
-            t.visible += expected;
-            t.blocked += !expected;
+            if (batch.traced(index[size_t(i)])) {
+                ++t.traced;
+                t.visible += expected;
+                t.blocked += !expected;
+            }
             ++t.segments;
         }
     }
@@ -103,8 +112,9 @@ Scene manySpheres() {
 void expectSameAnswers(const Scene& sc, uint64_t seed) {
     const Tally t = compare(sc, seed, 400);
     EXPECT_EQ(t.mismatches, 0) << t.segments << " segments";
-    EXPECT_GT(t.visible, t.segments / 10);
-    EXPECT_GT(t.blocked, t.segments / 10);
+    EXPECT_GT(t.traced, t.segments / 4);
+    EXPECT_GT(t.visible, t.traced / 10) << t.traced << " traced";
+    EXPECT_GT(t.blocked, t.traced / 10) << t.traced << " traced";
 }
 
 }  // namespace
@@ -120,4 +130,41 @@ TEST(ShadowBatch, AnswersAsSceneVisibleWithSpheresInEmbree) {
 TEST(ShadowBatch, AnswersAsSceneVisibleAtGrazingAngles) {
     expectSameAnswers(scenes::loadScene(std::string(PATHLAB_SOURCE_DIR) + "/assets/scenes/stress/grazing-light.gltf"),
                       3);
+}
+
+TEST(ShadowBatch, SphereClosestHitsInPacketsAsSingleRays) {
+    const Scene sc = manySpheres();
+    CounterRng rng(4, 0, 0, Stream::Eye);
+    int sphereHits = 0, lanes = 0;
+    for (int k = 0; k < 200; ++k) {
+        alignas(32) RTCRayHit8 p;
+        alignas(32) int valid[8];
+        RTCRayHit single[8];
+        for (int j = 0; j < 8; ++j) {
+            const Vec3 o = Vec3(0.f, 0.f, -0.2f) + unitVector(rng) * (0.5f * rng.next());
+            const Vec3 d = unitVector(rng);
+            valid[j] = j < 1 + k % 8 ? -1 : 0;  // 1 to 8 lanes on
+            RTCRay r{o.x, o.y, o.z, 0.f, d.x, d.y, d.z, 0.f, INFINITY, ~0u, unsigned(j), 0u};
+            single[j].ray = r;
+            single[j].hit.geomID = single[j].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+            p.ray.org_x[j] = o.x, p.ray.org_y[j] = o.y, p.ray.org_z[j] = o.z, p.ray.tnear[j] = 0.f;
+            p.ray.dir_x[j] = d.x, p.ray.dir_y[j] = d.y, p.ray.dir_z[j] = d.z, p.ray.time[j] = 0.f;
+            p.ray.tfar[j] = INFINITY, p.ray.mask[j] = ~0u, p.ray.id[j] = unsigned(j), p.ray.flags[j] = 0u;
+            p.hit.geomID[j] = p.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+        }
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        rtcIntersect8(valid, sc.embreeScene(), &ctx, &p);
+        for (int j = 0; j < 8 && valid[j]; ++j) {
+            rtcIntersect1(sc.embreeScene(), &ctx, &single[j]);
+            ++lanes;
+            EXPECT_EQ(p.hit.geomID[j], single[j].hit.geomID);
+            EXPECT_EQ(p.ray.tfar[j], single[j].ray.tfar);
+            if (single[j].hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;  // a miss sets nothing else
+            EXPECT_EQ(p.hit.primID[j], single[j].hit.primID);
+            EXPECT_EQ(p.hit.Ng_x[j], single[j].hit.Ng_x);
+            sphereHits += single[j].hit.geomID == 1;  // the spheres: the box is geometry 0
+        }
+    }
+    EXPECT_GT(sphereHits, lanes / 20);
 }
