@@ -1,8 +1,8 @@
 // Contributions that wait for their shadow rays. Without an observer (and
-// without vertex merging), a technique hands its contribution here with the index of its segment in a
-// ShadowBatch; flush() traces the batch and adds the visible ones to their
-// sinks in the order they were made: the same sums, bit for bit, as adding
-// each at once. Contributions without a shadow ray (s = 0, t = 0, or rays
+// without vertex merging), a technique hands its contribution here with the
+// index of its segment in a ShadowBatch; flush() traces the batch and adds
+// the visible ones to their sinks in the order they were made: the same sums,
+// bit for bit, as adding each at once. Contributions without a shadow ray (s = 0, t = 0, or rays
 // answered at once) wait in the same queue, to keep that order.
 #pragma once
 #include <vector>
