@@ -1,5 +1,6 @@
 #include "shadow_batch.h"
 #include <embree3/rtcore.h>
+#include <cmath>
 
 namespace pl {
 
@@ -50,37 +51,26 @@ int ShadowBatch::add(const Scene& scene, const Vec3& a, const Vec3& na, const Ve
 
 // A packet costs about as much as three single rays, whatever its lanes hold:
 // full packets as they are, the last one with its unused lanes off, or its
-// rays one by one (rtcOccluded1) when there are fewer than three (or the
+// rays one by one (Scene::occluded) when there are fewer than three (or the
 // device has no native 8-wide packets).
 void ShadowBatch::trace(const Scene& scene) {
     if (rays_ == 0) return;
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
     const size_t n = size_t(rays_ + 7) / 8;
     const bool packets = scene.rayPackets8();
     for (size_t i = 0; i < n; ++i) {
         Packet& p = packets_[i];
         const int used = i + 1 < n ? 8 : rays_ - int(8 * i);
         if (used < 3 || !packets) {
-            for (int j = 0; j < used; ++j) {
-                RTCRay r{p.rays.org_x[j],
-                         p.rays.org_y[j],
-                         p.rays.org_z[j],
-                         p.rays.tnear[j],
-                         p.rays.dir_x[j],
-                         p.rays.dir_y[j],
-                         p.rays.dir_z[j],
-                         0.f,
-                         p.rays.tfar[j],
-                         ~0u,
-                         0u,
-                         0u};
-                rtcOccluded1(scene.embreeScene(), &ctx, &r);
-                p.rays.tfar[j] = r.tfar;
-            }
+            for (int j = 0; j < used; ++j)  // its direct spheres, tested again, do not block (add())
+                if (scene.occluded(Vec3(p.rays.org_x[j], p.rays.org_y[j], p.rays.org_z[j]),
+                                   Vec3(p.rays.dir_x[j], p.rays.dir_y[j], p.rays.dir_z[j]), p.rays.tnear[j],
+                                   p.rays.tfar[j]))
+                    p.rays.tfar[j] = -INFINITY;
             continue;
         }
         for (int j = used; j < 8; ++j) p.valid[j] = 0;
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
         rtcOccluded8(p.valid, scene.embreeScene(), &ctx, &p.rays);
     }
     for (size_t i = 0; i < lane_.size(); ++i)
