@@ -20,7 +20,7 @@ public:
         items_.push_back({c, &sink, ray});
     }
     // Enough waiting to fill several packets (or to bound the memory): time to flush.
-    bool full() const { return shadows_.rays() >= 64 || items_.size() >= 512; }
+    bool full() const { return shadows_.rays() >= 128 || items_.size() >= 1024; }
     bool empty() const { return items_.empty() && shadows_.empty(); }
     void flush(const Scene& scene) {
         shadows_.trace(scene);

@@ -16,9 +16,13 @@ struct Scene::Embree {
     // A few spheres are tested by intersect() and occluded() themselves, after
     // (before) the BVH: cheaper than Embree's user-geometry callbacks.
     bool directSpheres = false;
-    bool packets8 = false;  // the device traces 8-wide packets natively (rtcOccluded8)
+    int occlusionWidth = 1;               // occlusion packets the device traces natively: 16, 8 or 1
+    RTCDevice occlusionDevice = nullptr;  // Embree's own choice of kernels (AVX-512), for 16-wide packets
+    RTCScene occlusionScene = nullptr;    // the same geometry on it
     unsigned sphereGeomId = RTC_INVALID_GEOMETRY_ID;
     ~Embree() {
+        if (occlusionScene) rtcReleaseScene(occlusionScene);
+        if (occlusionDevice) rtcReleaseDevice(occlusionDevice);
         if (scene) rtcReleaseScene(scene);
         if (device) rtcReleaseDevice(device);
     }
@@ -274,50 +278,79 @@ std::string embreeDeviceConfig() {
     const char* env = std::getenv("PATHLAB_EMBREE_CONFIG");
     return env ? env : "max_isa=avx2";
 }
+// A device for ShadowBatch's 16-wide packets: Embree's AVX-512 kernels, where
+// the CPU has them and PathLab chose the kernels (no PATHLAB_EMBREE_CONFIG).
+// Their rounding differs from the AVX2 kernels', but a yes-or-no occlusion
+// answer is the same in every test (test_shadow_batch, test_image_hashes);
+// the closest hits, whose last bits would differ, stay on the AVX2 device.
+RTCDevice newOcclusionDevice16() {
+    if (std::getenv("PATHLAB_EMBREE_CONFIG")) return nullptr;
+    RTCDevice d = rtcNewDevice(nullptr);
+    if (d && !rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) {
+        rtcReleaseDevice(d);
+        return nullptr;
+    }
+    return d;
+}
 }  // namespace
 
-// The Embree BVH over the triangle meshes and the analytic spheres.
+// The Embree BVH over the triangle meshes and the analytic spheres (and its
+// copy for 16-wide occlusion packets, where there is a device for them).
 void Scene::buildBvh() {
     embree_ = std::make_unique<Embree>();
     const std::string config = embreeDeviceConfig();
     embree_->device = rtcNewDevice(config.empty() ? nullptr : config.c_str());
     if (!embree_->device) throw std::runtime_error("Embree rejected its device configuration '" + config + "'");
-    embree_->packets8 = rtcGetDeviceProperty(embree_->device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) != 0;
-    embree_->scene = rtcNewScene(embree_->device);
-    rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST);  // watertight edges: no leaks in corners
-    rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_HIGH);
+    if (rtcGetDeviceProperty(embree_->device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) embree_->occlusionWidth = 8;
+    embree_->faceNormals.assign(meshes.size(), {});
+    for (size_t mi = 0; mi < meshes.size(); ++mi)
+        for (const glm::uvec3& tri : meshes[mi].triangles) {
+            const Vec3 &a = meshes[mi].positions[tri.x], &b = meshes[mi].positions[tri.y],
+                       &c = meshes[mi].positions[tri.z];
+            embree_->faceNormals[mi].push_back(glm::normalize(glm::cross(b - a, c - a)));
+        }
+    embree_->directSpheres = !spheres.empty() && spheres.size() <= kDirectSpheres;
+    embree_->scene = newEmbreeScene(embree_->device, true);
+    if (embree_->directSpheres) {  // no Embree geometry: the id it would have
+        embree_->sphereGeomId = unsigned(embree_->geomKind.size());
+        embree_->geomKind.push_back(1);
+        embree_->geomIndex.push_back(-1);
+    }
+    if ((embree_->occlusionDevice = newOcclusionDevice16())) {
+        embree_->occlusionScene = newEmbreeScene(embree_->occlusionDevice, false);
+        embree_->occlusionWidth = 16;
+    }
+}
+
+// Embree's robust scene over the meshes and (unless tested directly) the
+// spheres, on `device`; `record` notes what each geometry id stands for.
+RTCScene Scene::newEmbreeScene(RTCDevice device, bool record) {
+    RTCScene scene = rtcNewScene(device);
+    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);  // watertight edges: no leaks in corners
+    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
     auto attach = [&](RTCGeometry g, int kind, int index) {
         rtcCommitGeometry(g);
-        unsigned id = rtcAttachGeometry(embree_->scene, g);
+        unsigned id = rtcAttachGeometry(scene, g);
         rtcReleaseGeometry(g);
+        if (!record) return;
         if (embree_->geomKind.size() <= id) embree_->geomKind.resize(id + 1), embree_->geomIndex.resize(id + 1);
         embree_->geomKind[id] = kind;
         embree_->geomIndex[id] = index;
     };
-    embree_->faceNormals.assign(meshes.size(), {});
     for (size_t mi = 0; mi < meshes.size(); ++mi) {
         Mesh& m = meshes[mi];
         if (m.triangles.empty()) continue;
-        for (const glm::uvec3& tri : m.triangles) {
-            const Vec3 &a = m.positions[tri.x], &b = m.positions[tri.y], &c = m.positions[tri.z];
-            embree_->faceNormals[mi].push_back(glm::normalize(glm::cross(b - a, c - a)));
-        }
         // Embree reads the last float3 vertex with a 16-byte load: one spare vertex of storage behind it.
         m.positions.reserve(m.positions.size() + 1);
-        RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
         rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.positions.data(), 0, sizeof(Vec3),
                                    m.positions.size());
         rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.triangles.data(), 0,
                                    sizeof(glm::uvec3), m.triangles.size());
         attach(g, 0, int(mi));
     }
-    embree_->directSpheres = !spheres.empty() && spheres.size() <= kDirectSpheres;
-    if (embree_->directSpheres) {  // no Embree geometry: the id it would have
-        embree_->sphereGeomId = unsigned(embree_->geomKind.size());
-        embree_->geomKind.push_back(1);
-        embree_->geomIndex.push_back(-1);
-    } else if (!spheres.empty()) {
-        RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_USER);
+    if (!embree_->directSpheres && !spheres.empty()) {
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
         rtcSetGeometryUserPrimitiveCount(g, unsigned(spheres.size()));
         rtcSetGeometryUserData(g, spheres.data());
         rtcSetGeometryBoundsFunction(g, sphereBounds, nullptr);
@@ -325,9 +358,12 @@ void Scene::buildBvh() {
         rtcSetGeometryOccludedFunction(g, sphereOccluded);
         attach(g, 1, -1);
     }
-    rtcCommitScene(embree_->scene);
-    if (rtcGetDeviceError(embree_->device) != RTC_ERROR_NONE)
+    rtcCommitScene(scene);
+    if (rtcGetDeviceError(device) != RTC_ERROR_NONE) {
+        rtcReleaseScene(scene);
         throw std::runtime_error("Embree failed to build the scene");
+    }
+    return scene;
 }
 
 bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit& hit) const {
@@ -418,7 +454,9 @@ RTCSceneTy* Scene::embreeScene() const { return embree_->scene; }
 
 bool Scene::directSpheres() const { return embree_->directSpheres; }
 
-bool Scene::rayPackets8() const { return embree_->packets8; }
+int Scene::occlusionPacketWidth() const { return embree_->occlusionWidth; }
+
+RTCSceneTy* Scene::occlusionScene() const { return embree_->occlusionScene ? embree_->occlusionScene : embree_->scene; }
 
 bool Scene::directSphereNearest(const Vec3& o, const Vec3& d, float tMin, float& tFar) const {
     bool hit = false;

@@ -10,7 +10,8 @@
 #include "light.h"
 #include "material.h"
 
-struct RTCSceneTy;  // Embree's scene (RTCScene in embree3/rtcore_geometry.h)
+struct RTCSceneTy;   // Embree's scene (RTCScene in embree3/rtcore_geometry.h)
+struct RTCDeviceTy;  // Embree's device (RTCDevice in embree3/rtcore_device.h)
 
 namespace pl {
 
@@ -107,8 +108,13 @@ public:
     // A few spheres are not in that scene: intersect() and occluded() test
     // them directly after (before) the BVH. A bare loop does the same with these.
     bool directSpheres() const;
-    // Embree traces packets of eight rays natively here (else ShadowBatch casts single rays).
-    bool rayPackets8() const;
+    // The widest packet of occlusion rays Embree traces natively here: 16 (its
+    // AVX-512 kernels, on occlusionScene()), 8, or 1 (ShadowBatch casts single rays).
+    int occlusionPacketWidth() const;
+    // The scene ShadowBatch's packets go to: a second BVH over the same
+    // geometry on Embree's AVX-512 device where the CPU has it (16-wide),
+    // else embreeScene().
+    RTCSceneTy* occlusionScene() const;
     bool directSphereNearest(const Vec3& o, const Vec3& d, float tMin, float& tFar) const;  // shortens tFar
     bool directSphereBlocks(const Vec3& o, const Vec3& d, float tMin, float tMax) const;
 
@@ -118,6 +124,7 @@ private:
     void addSphereLights(Vec3& lo, Vec3& hi);
     void buildLightSelection();
     void buildBvh();
+    RTCSceneTy* newEmbreeScene(RTCDeviceTy* device, bool record);
     // The segment's ends known to be grazing (at least one): hits on their own planes are skipped.
     bool segmentClear(const Vec3& a, const Vec3& na, const Vec3& dir, float t0, float t1, const Vec3& b, const Vec3& nb,
                       bool grazingA, bool grazingB) const;

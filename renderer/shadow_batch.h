@@ -1,10 +1,11 @@
 // Shadow rays traced together: a technique that needs a visibility test
 // queues its segment and learns the answer after trace(). A segment that one
-// occlusion ray decides (Scene::shadowSegment) goes into a packet of eight
-// for Embree (rtcOccluded8), which on a small scene costs about as much as
-// three single rays; the others (too short, a grazing end, a direct sphere in
-// the way) are answered when queued, as Scene::visible answers them. The
-// packet and single-ray queries answer alike (tests/test_shadow_batch).
+// occlusion ray decides (Scene::shadowSegment) goes into a packet of sixteen
+// for Embree (rtcOccluded16 on its AVX-512 kernels, else two rtcOccluded8),
+// which on a small scene costs about as much as three single rays; the others
+// (too short, a grazing end, a direct sphere in the way) are answered when
+// queued, as Scene::visible answers them. The packet and single-ray queries
+// answer alike (tests/test_shadow_batch).
 #pragma once
 #include <vector>
 #include "scene.h"
@@ -19,8 +20,10 @@ public:
     ShadowBatch& operator=(const ShadowBatch&);
     // Queues the segment a - b (normals as in Scene::visible); returns its index.
     int add(const Scene& scene, const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb);
-    // Answers every queued segment.
-    void trace(const Scene& scene);
+    // Answers every queued segment, in packets as wide as the scene's device
+    // traces natively (Scene::occlusionPacketWidth), or `width` (16, 8 or 1).
+    void trace(const Scene& scene) { trace(scene, scene.occlusionPacketWidth()); }
+    void trace(const Scene& scene, int width);
     bool visible(int i) const { return answer_[size_t(i)] != 0; }
     // Whether segment i went to Embree (else it was answered when queued).
     bool traced(int i) const { return lane_[size_t(i)] >= 0; }
@@ -29,8 +32,8 @@ public:
     bool empty() const { return lane_.empty(); }
 
 private:
-    struct Packet;                       // Embree's RTCRay8 and its lane mask (shadow_batch.cpp)
-    std::vector<Packet> packets_;        // the queued occlusion rays, eight to a packet
+    struct Packet;                       // Embree's RTCRay16 and its lane mask (shadow_batch.cpp)
+    std::vector<Packet> packets_;        // the queued occlusion rays, sixteen to a packet
     std::vector<int> lane_;              // per segment: its ray's index in the packets, or -1 (answered)
     std::vector<unsigned char> answer_;  // per segment: visible
     int rays_ = 0;                       // occlusion rays in the packets

@@ -1,8 +1,10 @@
 // ShadowBatch (renderer/shadow_batch.h) traces a sample's shadow rays in
-// packets of eight; each answer must be Scene::visible's for the same segment.
+// packets of sixteen; each answer must be Scene::visible's (single rays on
+// Embree's AVX2 kernels) for the same segment, at every packet width the
+// machine has: 16 (Embree's AVX-512 kernels, on their own BVH), 8 and 1.
 // Segments join points on the scene's surfaces (found by random rays, with
 // their normals), points in the air (zero normals), grazing pairs on one
-// surface and coincident ends, in batches of 1 to 20 (full and partial
+// surface and coincident ends, in batches of 1 to 40 (full and partial
 // packets, single rays), the batch reused after clear(). Three scenes: SmallVCM's
 // Cornell box (its sphere tested directly), twelve spheres in a box (the
 // spheres in Embree's user geometry, whose occlusion callback then sees
@@ -12,6 +14,7 @@
 // spheres' closest-hit callback, too, must answer a packet lane by lane as it
 // answers single rays (the bench's stream queries may hand it packets).
 #include <gtest/gtest.h>
+#include <cstdio>
 #include <embree3/rtcore.h>
 #include "renderer/rng.h"
 #include "renderer/shadow_batch.h"
@@ -62,13 +65,13 @@ struct Tally {
     int traced = 0, visible = 0, blocked = 0;  // the segments that went to Embree
 };
 
-Tally compare(const Scene& sc, uint64_t seed, int batches) {
+Tally compare(const Scene& sc, uint64_t seed, int batches, int width) {
     CounterRng rng(seed, 0, 0, Stream::Eye);
     ShadowBatch batch;
     Tally t;
     std::vector<std::pair<End, End>> segs;
     for (int k = 0; k < batches; ++k) {
-        const int n = 1 + k % 20;  // 1 .. 20: single rays, partial and full packets
+        const int n = 1 + k % 40;  // 1 .. 40: single rays, partial and full packets
         segs.clear();
         batch.clear();
         std::vector<int> index;
@@ -77,7 +80,7 @@ Tally compare(const Scene& sc, uint64_t seed, int batches) {
             index.push_back(
                 batch.add(sc, segs.back().first.p, segs.back().first.n, segs.back().second.p, segs.back().second.n));
         }
-        batch.trace(sc);
+        batch.trace(sc, width);
         for (int i = 0; i < n; ++i) {
             const auto& [a, b] = segs[size_t(i)];
             const bool expected = sc.visible(a.p, a.n, b.p, b.n);
@@ -110,11 +113,15 @@ Scene manySpheres() {
 }
 
 void expectSameAnswers(const Scene& sc, uint64_t seed) {
-    const Tally t = compare(sc, seed, 400);
-    EXPECT_EQ(t.mismatches, 0) << t.segments << " segments";
-    EXPECT_GT(t.traced, t.segments / 4);
-    EXPECT_GT(t.visible, t.traced / 10) << t.traced << " traced";
-    EXPECT_GT(t.blocked, t.traced / 10) << t.traced << " traced";
+    std::printf("native occlusion packets: %d wide\n", sc.occlusionPacketWidth());
+    for (int width : {16, 8, 1}) {
+        if (width > sc.occlusionPacketWidth()) continue;
+        const Tally t = compare(sc, seed, 200, width);
+        EXPECT_EQ(t.mismatches, 0) << t.segments << " segments, width " << width;
+        EXPECT_GT(t.traced, t.segments / 4);
+        EXPECT_GT(t.visible, t.traced / 10) << t.traced << " traced";
+        EXPECT_GT(t.blocked, t.traced / 10) << t.traced << " traced";
+    }
 }
 
 }  // namespace
