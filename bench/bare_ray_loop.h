@@ -19,8 +19,9 @@ struct BareLoopResult {
 
 // Traces `closest` closest-hit and `shadow` occlusion rays, cycling through the
 // pool (rtcIntersect1 / rtcOccluded1, one ray per call: the renderer casts its
-// closest-hit rays so and most shadow rays in packets of eight, renderer/shadow_batch.h;
-// or rtcIntersect1M / rtcOccluded1M over blocks of 64 rays when `streams`).
+// closest-hit rays so and most shadow rays in packets of sixteen,
+// renderer/shadow_batch.h; or rtcIntersect1M / rtcOccluded1M over blocks of
+// 64 rays when `streams`).
 // threads = 0: all cores. The pool must not be empty for a kind it is asked to trace.
 BareLoopResult traceBareLoop(const Scene& scene, const RayPool& pool, uint64_t closest, uint64_t shadow, int threads,
                              bool streams);

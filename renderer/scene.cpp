@@ -16,7 +16,7 @@ struct Scene::Embree {
     // A few spheres are tested by intersect() and occluded() themselves, after
     // (before) the BVH: cheaper than Embree's user-geometry callbacks.
     bool directSpheres = false;
-    int occlusionWidth = 1;               // occlusion packets the device traces natively: 16, 8 or 1
+    int occlusionWidth = 1;               // occlusion packets the devices trace natively: 16, 8 or 1
     RTCDevice occlusionDevice = nullptr;  // Embree's own choice of kernels (AVX-512), for 16-wide packets
     RTCScene occlusionScene = nullptr;    // the same geometry on it
     unsigned sphereGeomId = RTC_INVALID_GEOMETRY_ID;
@@ -91,7 +91,7 @@ void sphereIntersect(const RTCIntersectFunctionNArguments* args) {
     }
 }
 
-// For single rays and packets (ShadowBatch traces eight at a time): lane i of N.
+// For single rays and packets (ShadowBatch traces up to sixteen at a time): lane i of N.
 void sphereOccluded(const RTCOccludedFunctionNArguments* args) {
     auto* spheres = static_cast<const Sphere*>(args->geometryUserPtr);
     const Sphere& s = spheres[args->primID];
@@ -317,15 +317,21 @@ void Scene::buildBvh() {
         embree_->geomIndex.push_back(-1);
     }
     if ((embree_->occlusionDevice = newOcclusionDevice16())) {
-        embree_->occlusionScene = newEmbreeScene(embree_->occlusionDevice, false);
-        embree_->occlusionWidth = 16;
+        try {
+            embree_->occlusionScene = newEmbreeScene(embree_->occlusionDevice, false);
+            embree_->occlusionWidth = 16;
+        } catch (const std::exception&) {  // an optional copy: without it, packets of eight
+            rtcReleaseDevice(embree_->occlusionDevice);
+            embree_->occlusionDevice = nullptr;
+        }
     }
 }
 
 // Embree's robust scene over the meshes and (unless tested directly) the
 // spheres, on `device`; `record` notes what each geometry id stands for.
 RTCScene Scene::newEmbreeScene(RTCDevice device, bool record) {
-    RTCScene scene = rtcNewScene(device);
+    std::unique_ptr<RTCSceneTy, void (*)(RTCScene)> owned(rtcNewScene(device), rtcReleaseScene);
+    RTCScene scene = owned.get();
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);  // watertight edges: no leaks in corners
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
     auto attach = [&](RTCGeometry g, int kind, int index) {
@@ -359,11 +365,9 @@ RTCScene Scene::newEmbreeScene(RTCDevice device, bool record) {
         attach(g, 1, -1);
     }
     rtcCommitScene(scene);
-    if (rtcGetDeviceError(device) != RTC_ERROR_NONE) {
-        rtcReleaseScene(scene);
+    if (!scene || rtcGetDeviceError(device) != RTC_ERROR_NONE)
         throw std::runtime_error("Embree failed to build the scene");
-    }
-    return scene;
+    return owned.release();
 }
 
 bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit& hit) const {

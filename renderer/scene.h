@@ -111,9 +111,9 @@ public:
     // The widest packet of occlusion rays Embree traces natively here: 16 (its
     // AVX-512 kernels, on occlusionScene()), 8, or 1 (ShadowBatch casts single rays).
     int occlusionPacketWidth() const;
-    // The scene ShadowBatch's packets go to: a second BVH over the same
-    // geometry on Embree's AVX-512 device where the CPU has it (16-wide),
-    // else embreeScene().
+    // The scene ShadowBatch's 16-wide packets go to: a second BVH over the
+    // same geometry on a device with Embree's AVX-512 kernels, where the CPU
+    // has them and PATHLAB_EMBREE_CONFIG is unset; else embreeScene().
     RTCSceneTy* occlusionScene() const;
     bool directSphereNearest(const Vec3& o, const Vec3& d, float tMin, float& tFar) const;  // shortens tFar
     bool directSphereBlocks(const Vec3& o, const Vec3& d, float tMin, float tMax) const;

@@ -84,7 +84,8 @@ void traceHalf(const Scene& scene, RTCRay16& r, const int* valid16, int from) {
 // A packet costs about as much as three single rays, whatever its lanes hold
 // (16-wide on Embree's AVX-512 kernels as 8-wide on its AVX2 ones): full
 // packets as they are, the last one with its unused lanes off, or its rays one
-// by one (Scene::occluded) when there are fewer than three.
+// by one (Scene::occluded) when there are fewer than three (per half, when the
+// packets go as two of eight; all of them with width 1).
 void ShadowBatch::trace(const Scene& scene, int width) {
     if (rays_ == 0) return;
     const int n = (rays_ + 15) / 16;

@@ -1,11 +1,12 @@
 // Shadow rays traced together: a technique that needs a visibility test
 // queues its segment and learns the answer after trace(). A segment that one
 // occlusion ray decides (Scene::shadowSegment) goes into a packet of sixteen
-// for Embree (rtcOccluded16 on its AVX-512 kernels, else two rtcOccluded8),
-// which on a small scene costs about as much as three single rays; the others
-// (too short, a grazing end, a direct sphere in the way) are answered when
-// queued, as Scene::visible answers them. The packet and single-ray queries
-// answer alike (tests/test_shadow_batch).
+// for Embree: rtcOccluded16 on its AVX-512 kernels, else two rtcOccluded8
+// (Scene::occlusionPacketWidth). On a small scene either packet costs about
+// as much as three single rays, so fewer than three rays go one by one. The
+// other segments (too short, a grazing end, a direct sphere in the way) are
+// answered when queued, as Scene::visible answers them. The packet and
+// single-ray queries answer alike in every test (tests/test_shadow_batch).
 #pragma once
 #include <vector>
 #include "scene.h"

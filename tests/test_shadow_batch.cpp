@@ -1,7 +1,8 @@
 // ShadowBatch (renderer/shadow_batch.h) traces a sample's shadow rays in
 // packets of sixteen; each answer must be Scene::visible's (single rays on
-// Embree's AVX2 kernels) for the same segment, at every packet width the
-// machine has: 16 (Embree's AVX-512 kernels, on their own BVH), 8 and 1.
+// Embree's AVX2 kernels) for the same segment, at every packet width: 16
+// (Embree's AVX-512 kernels on their own BVH where the CPU has them, which
+// the scene must then use, else 16-wide queries on the AVX2 scene), 8 and 1.
 // Segments join points on the scene's surfaces (found by random rays, with
 // their normals), points in the air (zero normals), grazing pairs on one
 // surface and coincident ends, in batches of 1 to 40 (full and partial
@@ -15,6 +16,7 @@
 // answers single rays (the bench's stream queries may hand it packets).
 #include <gtest/gtest.h>
 #include <cstdio>
+#include <cstdlib>
 #include <embree3/rtcore.h>
 #include "renderer/rng.h"
 #include "renderer/shadow_batch.h"
@@ -107,15 +109,23 @@ Scene manySpheres() {
         sc.spheres.push_back(
             scenes::sphere(Vec3(-0.6f + 0.4f * (i % 4), -0.4f + 0.4f * (i / 4 % 3), -0.5f), 0.15f, white));
     sc.lights.push_back(scenes::pointLight(Vec3(0.f, 0.f, 0.8f), Rgb(1.f)));
-    sc.camera = scenes::cameraOf(scenes::lookAt(Vec3(0.f, -0.9f, 0.f), Vec3(0.f), 60.f, 16, 16));
+    sc.camera = scenes::cameraOf(scenes::lookAt(Vec3(0.f, -0.9f, 0.1f), Vec3(0.f, 0.f, -0.5f), 60.f, 16, 16));
     sc.commit();
     return sc;
 }
 
+// Whether Embree's own choice of kernels has native 16-wide packets here (AVX-512).
+bool cpuHasPackets16() {
+    RTCDevice d = rtcNewDevice(nullptr);
+    const bool yes = d && rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED);
+    if (d) rtcReleaseDevice(d);
+    return yes;
+}
+
 void expectSameAnswers(const Scene& sc, uint64_t seed) {
     std::printf("native occlusion packets: %d wide\n", sc.occlusionPacketWidth());
-    for (int width : {16, 8, 1}) {
-        if (width > sc.occlusionPacketWidth()) continue;
+    if (!std::getenv("PATHLAB_EMBREE_CONFIG")) EXPECT_EQ(sc.occlusionPacketWidth() == 16, cpuHasPackets16());
+    for (int width : {16, 8, 1}) {  // 16 without AVX-512: rtcOccluded16 on the AVX2 scene
         const Tally t = compare(sc, seed, 200, width);
         EXPECT_EQ(t.mismatches, 0) << t.segments << " segments, width " << width;
         EXPECT_GT(t.traced, t.segments / 4);
