@@ -274,17 +274,15 @@ void Scene::buildLightSelection() {
 // AVX2 and AVX-512 machines (and under valgrind, which hides AVX-512).
 // PATHLAB_EMBREE_CONFIG replaces it ("" for Embree's own choice).
 namespace {
-std::string embreeDeviceConfig() {
-    const char* env = std::getenv("PATHLAB_EMBREE_CONFIG");
-    return env ? env : "max_isa=avx2";
-}
+constexpr const char* kEmbreeConfig = "max_isa=avx2";
+
 // A device for ShadowBatch's 16-wide packets: Embree's AVX-512 kernels, where
-// the CPU has them and PathLab chose the kernels (no PATHLAB_EMBREE_CONFIG).
-// Their rounding differs from the AVX2 kernels', but a yes-or-no occlusion
-// answer is the same in every test (test_shadow_batch, test_image_hashes);
-// the closest hits, whose last bits would differ, stay on the AVX2 device.
+// the CPU has them (asked only when PathLab chose the kernels: no
+// PATHLAB_EMBREE_CONFIG). Their rounding differs from the AVX2 kernels', but a
+// yes-or-no occlusion answer is the same in every test (test_shadow_batch,
+// test_image_hashes); the closest hits, whose last bits would differ, stay on
+// the AVX2 device.
 RTCDevice newOcclusionDevice16() {
-    if (std::getenv("PATHLAB_EMBREE_CONFIG")) return nullptr;
     RTCDevice d = rtcNewDevice(nullptr);
     if (d && !rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) {
         rtcReleaseDevice(d);
@@ -298,7 +296,8 @@ RTCDevice newOcclusionDevice16() {
 // copy for 16-wide occlusion packets, where there is a device for them).
 void Scene::buildBvh() {
     embree_ = std::make_unique<Embree>();
-    const std::string config = embreeDeviceConfig();
+    const char* userConfig = std::getenv("PATHLAB_EMBREE_CONFIG");
+    const std::string config = userConfig ? userConfig : kEmbreeConfig;
     embree_->device = rtcNewDevice(config.empty() ? nullptr : config.c_str());
     if (!embree_->device) throw std::runtime_error("Embree rejected its device configuration '" + config + "'");
     if (rtcGetDeviceProperty(embree_->device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) embree_->occlusionWidth = 8;
@@ -316,7 +315,7 @@ void Scene::buildBvh() {
         embree_->geomKind.push_back(1);
         embree_->geomIndex.push_back(-1);
     }
-    if ((embree_->occlusionDevice = newOcclusionDevice16())) {
+    if (!userConfig && (embree_->occlusionDevice = newOcclusionDevice16())) {
         try {
             embree_->occlusionScene = newEmbreeScene(embree_->occlusionDevice, false);
             embree_->occlusionWidth = 16;
@@ -332,6 +331,7 @@ void Scene::buildBvh() {
 RTCScene Scene::newEmbreeScene(RTCDevice device, bool record) {
     std::unique_ptr<RTCSceneTy, void (*)(RTCScene)> owned(rtcNewScene(device), rtcReleaseScene);
     RTCScene scene = owned.get();
+    if (!scene) throw std::runtime_error("Embree could not make a scene");
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);  // watertight edges: no leaks in corners
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
     auto attach = [&](RTCGeometry g, int kind, int index) {
@@ -365,8 +365,7 @@ RTCScene Scene::newEmbreeScene(RTCDevice device, bool record) {
         attach(g, 1, -1);
     }
     rtcCommitScene(scene);
-    if (!scene || rtcGetDeviceError(device) != RTC_ERROR_NONE)
-        throw std::runtime_error("Embree failed to build the scene");
+    if (rtcGetDeviceError(device) != RTC_ERROR_NONE) throw std::runtime_error("Embree failed to build the scene");
     return owned.release();
 }
 

@@ -5,9 +5,18 @@
 
 namespace pl {
 
+// The lanes' fields that every shadow ray shares are set once, when the packet is made.
 struct ShadowBatch::Packet {
     RTCRay16 rays;
     alignas(64) int valid[16];
+    Packet() {
+        for (int j = 0; j < 16; ++j) {
+            rays.time[j] = 0.f;
+            rays.mask[j] = ~0u;
+            rays.id[j] = unsigned(j);
+            rays.flags[j] = 0u;
+        }
+    }
 };
 
 ShadowBatch::ShadowBatch() = default;
@@ -39,10 +48,6 @@ int ShadowBatch::add(const Scene& scene, const Vec3& a, const Vec3& na, const Ve
         p.rays.dir_z[j] = dir.z;
         p.rays.tnear[j] = tMin;
         p.rays.tfar[j] = tMax;
-        p.rays.time[j] = 0.f;
-        p.rays.mask[j] = ~0u;
-        p.rays.id[j] = unsigned(j);
-        p.rays.flags[j] = 0u;
         p.valid[j] = -1;
     }
     lane_.push_back(lane);
