@@ -22,7 +22,8 @@ public:
     // Queues the segment a - b (normals as in Scene::visible); returns its index.
     int add(const Scene& scene, const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb);
     // Answers every queued segment, in packets as wide as the scene's device
-    // traces natively (Scene::occlusionPacketWidth), or `width` (16, 8 or 1).
+    // traces natively (Scene::occlusionPacketWidth), or `width` (16, 8 or 1)
+    // if that is narrower.
     void trace(const Scene& scene) { trace(scene, scene.occlusionPacketWidth()); }
     void trace(const Scene& scene, int width);
     bool visible(int i) const { return answer_[size_t(i)] != 0; }
