@@ -93,7 +93,7 @@ void traceHalf(const Scene& scene, RTCRay16& r, const int* valid16, int from) {
 // packets go as two of eight; all of them with width 1).
 void ShadowBatch::trace(const Scene& scene, int width) {
     if (rays_ == 0) return;
-    width = std::min(width, scene.occlusionPacketWidth());  // Embree's emulated 16-wide queries are not robust
+    width = std::min(width, scene.occlusionPacketWidth());  // emulated 16-wide queries assert on lanes switched off
     const int n = (rays_ + 15) / 16;
     for (int i = 0; i < n; ++i) {
         Packet& p = packets_[size_t(i)];

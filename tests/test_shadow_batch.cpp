@@ -126,7 +126,7 @@ void expectSameAnswers(const Scene& sc, uint64_t seed) {
     std::printf("native occlusion packets: %d wide\n", sc.occlusionPacketWidth());
     if (!std::getenv("PATHLAB_EMBREE_CONFIG")) EXPECT_EQ(sc.occlusionPacketWidth() == 16, cpuHasPackets16());
     for (int width : {16, 8, 1}) {
-        if (width > sc.occlusionPacketWidth()) continue;  // Embree's emulated 16-wide queries assert
+        if (width > sc.occlusionPacketWidth()) continue;  // trace() would narrow it: the same run as a narrower width
         const Tally t = compare(sc, seed, 200, width);
         EXPECT_EQ(t.mismatches, 0) << t.segments << " segments, width " << width;
         EXPECT_GT(t.traced, t.segments / 4);
