@@ -30,21 +30,22 @@ void traceRange(const std::vector<RayT>& pool, uint64_t begin, uint64_t end, boo
 Vec3 origin(const RTCRay& r) { return {r.org_x, r.org_y, r.org_z}; }
 Vec3 direction(const RTCRay& r) { return {r.dir_x, r.dir_y, r.dir_z}; }
 
-// The Embree query, then the scene's few analytic spheres as Scene::intersect tests them.
+// The scene's few analytic spheres, then the Embree query up to the nearest
+// of them, as Scene::intersect tests them.
 void traceClosest(const Scene& scene, const RayPool& pool, uint64_t b, uint64_t e, bool streams, Counts& c) {
     traceRange(pool.closest, b, e, streams, [&](RTCRayHit* rays, unsigned n, bool s) {
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
-        if (s)
-            rtcIntersect1M(scene.embreeScene(), &ctx, rays, n, sizeof(RTCRayHit));
-        else
-            for (unsigned j = 0; j < n; ++j) rtcIntersect1(scene.embreeScene(), &ctx, &rays[j]);
+        uint64_t hits = 0;
         for (unsigned j = 0; j < n; ++j) {
             RTCRay& r = rays[j].ray;
-            const bool sphere =
-                scene.directSpheres() && scene.directSphereNearest(origin(r), direction(r), r.tnear, r.tfar);
-            c.hits += sphere || rays[j].hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            if (scene.directSpheres() && scene.directSphereNearest(origin(r), direction(r), r.tnear, r.tfar))
+                rays[j].hit.geomID = 0;  // a hit, whatever Embree finds
+            if (!s) rtcIntersect1(scene.embreeScene(), &ctx, &rays[j]);
         }
+        if (s) rtcIntersect1M(scene.embreeScene(), &ctx, rays, n, sizeof(RTCRayHit));
+        for (unsigned j = 0; j < n; ++j) hits += rays[j].hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        c.hits += hits;
         c.closest += n;
     });
 }

@@ -70,8 +70,9 @@ void closestRay(const Scene& scene, const Surfaces& surf, CounterRng& rng, Count
     rh.ray.tfar = INFINITY;
     rh.ray.mask = ~0u;
     rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene.embreeScene(), &ctx, &rh);
+    // As Scene::intersect: the spheres first, then Embree up to the nearest of them.
     const bool sphere = scene.directSpheres() && scene.directSphereNearest(o, d, rh.ray.tnear, rh.ray.tfar);
+    rtcIntersect1(scene.embreeScene(), &ctx, &rh);
     c.hits += sphere || rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
     ++c.closest;
 }

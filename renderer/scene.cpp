@@ -13,8 +13,9 @@ struct Scene::Embree {
     std::vector<int> geomKind;                   // 0 mesh, 1 spheres
     std::vector<int> geomIndex;                  // index into meshes (kind 0)
     std::vector<std::vector<Vec3>> faceNormals;  // per mesh, per triangle: unit (b - a) x (c - a)
-    // A few spheres are tested by intersect() and occluded() themselves, after
-    // (before) the BVH: cheaper than Embree's user-geometry callbacks.
+    // A few spheres are tested by intersect() and occluded() themselves, before
+    // the BVH: cheaper than Embree's user-geometry callbacks, and a sphere hit
+    // shortens the ray Embree then traverses.
     bool directSpheres = false;
     int occlusionWidth = 1;               // occlusion packets the devices trace natively: 16, 8 or 1
     RTCDevice occlusionDevice = nullptr;  // Embree's own choice of kernels (AVX-512), for 16-wide packets
@@ -386,13 +387,14 @@ bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit&
     rh.ray.time = 0.f;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(embree_->scene, &ctx, &rh);
+    // The spheres first: Embree then skips what lies behind the nearest one.
     if (embree_->directSpheres)
         for (size_t i = 0; i < spheres.size(); ++i)
             if (nearest(spheres[i], o, d, tMin, rh.ray.tfar)) {
                 rh.hit.geomID = embree_->sphereGeomId;
                 rh.hit.primID = unsigned(i);
             }
+    rtcIntersect1(embree_->scene, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
     hit.t = rh.ray.tfar;
     hit.p = o + d * hit.t;

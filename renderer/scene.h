@@ -106,7 +106,7 @@ public:
     // The Embree scene (robust mode) every query above runs on, for a bare ray loop to compare with.
     RTCSceneTy* embreeScene() const;
     // A few spheres are not in that scene: intersect() and occluded() test
-    // them directly after (before) the BVH. A bare loop does the same with these.
+    // them directly before the BVH. A bare loop does the same with these.
     bool directSpheres() const;
     // The widest packet of occlusion rays Embree traces natively here: 16 (its
     // AVX-512 kernels, on occlusionScene()), 8, or 1 (ShadowBatch casts single rays).
