@@ -22,7 +22,8 @@ rm -rf "$dir/gcda-previous"
 if [ -d "$dir/gcda" ]; then mv "$dir/gcda" "$dir/gcda-previous"; fi
 mkdir -p "$dir/gcda" "$dir/training"
 # What the GUI and the benchmarks run most: BPT, PT, light tracing and VCM on the
-# default scene (diffuse, mirror, glass), a glossy scene, technique images, Sobol;
+# default scene (diffuse, mirror, glass), a glossy scene, technique images, Sobol,
+# and BPT and PT on the benchmark's scene (glossy floor, mirror sphere);
 # one thread, so that the counts are the same every time.
 log=$dir/training/log.txt
 : >"$log"
@@ -35,6 +36,8 @@ train --algo bpt --spp 2
 train --algo bpt --rr --spp 2 --technique-images "$dir/training"
 train --algo bpt --rr --spp 2 --sampler sobol
 train --algo pt --rr --spp 16
+train --scene cornell-smallvcm --algo bpt --rr --spp 4
+train --scene cornell-smallvcm --algo pt --rr --spp 16
 train --algo lt --rr --spp 4
 train --algo vcm --rr --spp 2
 train --scene assets/scenes/veach-mis.gltf --algo bpt --rr --spp 4
