@@ -203,12 +203,12 @@ void BidirectionalIntegrator::nextEventEstimation(Sampler& rng, int t, Context& 
         d.pL[2] = (zp.kind == VertexKind::Camera && camera_.isPinhole()) ? 0.0 : toArea(float(revZ), z.p, zp);
         c.haveDensities = true;
     }
-    c.from = z.p;
-    c.to = is.position;
-    c.sampledLight = SampledLight{is.position, is.normal, li, !finiteL, float(pDirect0), float(pE0), is.radiance};
-    c.fsEye = ez.f;
-    c.G = finiteL ? ez.cosGen * is.cosAtLight / dist2 : ez.cosGen;
     if (ctx.observer) {  // f/p = Le G fs(z) beta(z) / (P_pick p_A(y0)), p_A = p_direct,w cos_y / d^2
+        c.from = z.p;
+        c.to = is.position;
+        c.sampledLight = SampledLight{is.position, is.normal, li, !finiteL, float(pDirect0), float(pE0), is.radiance};
+        c.fsEye = ez.f;
+        c.G = finiteL ? ez.cosGen * is.cosAtLight / dist2 : ez.cosGen;
         c.factor(FactorKind::Le, is.radiance);
         c.factor(FactorKind::G, Rgb(c.G));
         c.factor(FactorKind::FsEye, ez.f);
@@ -258,12 +258,12 @@ void BidirectionalIntegrator::connectVertices(int s, int t, Context& ctx) const 
         pd.pL[s + 1] = (zp.kind == VertexKind::Camera && camera_.isPinhole()) ? 0.0 : toArea(float(revZ), z.p, zp);
         c.haveDensities = true;
     }
-    c.from = y.p;
-    c.to = z.p;
-    c.G = G;
-    c.fsLight = ey.f;
-    c.fsEye = ez.f;
-    if (ctx.observer) {
+    if (ctx.observer) {  // what the inspector shows of the connection
+        c.from = y.p;
+        c.to = z.p;
+        c.G = G;
+        c.fsLight = ey.f;
+        c.fsEye = ez.f;
         c.factor(FactorKind::LightThroughput, y.beta);
         c.factor(FactorKind::FsLight, ey.f);
         c.factor(FactorKind::G, Rgb(G));
@@ -332,7 +332,11 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
         c.fsLight = ey.f;
         c.G = ey.cosGen * cosCam / dist2;
     }
-    if (ctx.observer) splatFactors(c, y, L0, pdfDirW / cosCam);
+    if (ctx.observer) {  // what the inspector shows of the splat
+        c.from = y.p;
+        c.to = z0;
+        splatFactors(c, y, L0, pdfDirW / cosCam);
+    }
     int ray = -1;
     if (traceShadowRay(c, ctx)) {
         if (y.infinite)
@@ -356,8 +360,6 @@ void BidirectionalIntegrator::splatToCamera(int s, float u1, float u2, Context& 
         }
         c.haveDensities = true;
     }
-    c.from = y.p;
-    c.to = z0;
     combine(c, ctx, ray);
 }
 
