@@ -31,21 +31,19 @@ Vec3 origin(const RTCRay& r) { return {r.org_x, r.org_y, r.org_z}; }
 Vec3 direction(const RTCRay& r) { return {r.dir_x, r.dir_y, r.dir_z}; }
 
 // The scene's few analytic spheres, then the Embree query up to the nearest
-// of them, as Scene::intersect tests them.
+// of them, as Scene::intersect tests them (a hit if either finds one).
 void traceClosest(const Scene& scene, const RayPool& pool, uint64_t b, uint64_t e, bool streams, Counts& c) {
     traceRange(pool.closest, b, e, streams, [&](RTCRayHit* rays, unsigned n, bool s) {
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
-        uint64_t hits = 0;
+        bool sphere[kBlock];
         for (unsigned j = 0; j < n; ++j) {
             RTCRay& r = rays[j].ray;
-            if (scene.directSpheres() && scene.directSphereNearest(origin(r), direction(r), r.tnear, r.tfar))
-                rays[j].hit.geomID = 0;  // a hit, whatever Embree finds
+            sphere[j] = scene.directSpheres() && scene.directSphereNearest(origin(r), direction(r), r.tnear, r.tfar);
             if (!s) rtcIntersect1(scene.embreeScene(), &ctx, &rays[j]);
         }
         if (s) rtcIntersect1M(scene.embreeScene(), &ctx, rays, n, sizeof(RTCRayHit));
-        for (unsigned j = 0; j < n; ++j) hits += rays[j].hit.geomID != RTC_INVALID_GEOMETRY_ID;
-        c.hits += hits;
+        for (unsigned j = 0; j < n; ++j) c.hits += sphere[j] || rays[j].hit.geomID != RTC_INVALID_GEOMETRY_ID;
         c.closest += n;
     });
 }
@@ -54,15 +52,20 @@ void traceShadow(const Scene& scene, const RayPool& pool, uint64_t b, uint64_t e
     traceRange(pool.shadow, b, e, streams, [&](RTCRay* rays, unsigned n, bool s) {
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
-        if (s)
-            rtcOccluded1M(scene.embreeScene(), &ctx, rays, n, sizeof(RTCRay));
-        else
-            for (unsigned j = 0; j < n; ++j) rtcOccluded1(scene.embreeScene(), &ctx, &rays[j]);
+        // As Scene::occluded: the spheres first; Embree traces the rays they leave (moved to the front).
+        unsigned open = 0;
         for (unsigned j = 0; j < n; ++j) {
             const RTCRay& r = rays[j];
-            c.blocked += r.tfar < 0.f ||
-                         (scene.directSpheres() && scene.directSphereBlocks(origin(r), direction(r), r.tnear, r.tfar));
+            if (scene.directSpheres() && scene.directSphereBlocks(origin(r), direction(r), r.tnear, r.tfar))
+                ++c.blocked;
+            else
+                rays[open++] = r;
         }
+        if (s && open > 0)
+            rtcOccluded1M(scene.embreeScene(), &ctx, rays, open, sizeof(RTCRay));
+        else
+            for (unsigned j = 0; j < open; ++j) rtcOccluded1(scene.embreeScene(), &ctx, &rays[j]);
+        for (unsigned j = 0; j < open; ++j) c.blocked += rays[j].tfar < 0.f;
         c.shadow += n;
     });
 }

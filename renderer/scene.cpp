@@ -388,13 +388,19 @@ bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit&
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     // The spheres first: Embree then skips what lies behind the nearest one.
+    int sphere = -1;
+    double sphereT = 0.0;
     if (embree_->directSpheres)
         for (size_t i = 0; i < spheres.size(); ++i)
-            if (nearest(spheres[i], o, d, tMin, rh.ray.tfar)) {
-                rh.hit.geomID = embree_->sphereGeomId;
-                rh.hit.primID = unsigned(i);
-            }
+            if (nearest(spheres[i], o, d, tMin, rh.ray.tfar, sphereT)) sphere = int(i);
     rtcIntersect1(embree_->scene, &ctx, &rh);
+    // Embree keeps a triangle at the sphere's distance rounded to float; the sphere
+    // wins if its exact distance is nearer (the answer of testing it after the BVH).
+    if (sphere >= 0 && (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || sphereT < double(rh.ray.tfar))) {
+        rh.ray.tfar = float(sphereT);
+        rh.hit.geomID = embree_->sphereGeomId;
+        rh.hit.primID = unsigned(sphere);
+    }
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
     hit.t = rh.ray.tfar;
     hit.p = o + d * hit.t;

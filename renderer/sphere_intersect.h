@@ -40,8 +40,9 @@ inline bool surelyMisses(const Sphere& s, const Vec3& o, const Vec3& d, float sl
     return c2 * a - b * b > (r2 + slackScale * (c2 + r2 + m * m)) * a;  // times a = |d|^2: no division
 }
 
-// The nearest root of the sphere in (tnear, tfar): shortens tfar to it.
-inline bool nearest(const Sphere& s, const Vec3& org, const Vec3& dir, float tnear, float& tfar) {
+// The nearest root of the sphere in (tnear, tfar): shortens tfar to it (rounded
+// to float) and returns it unrounded in tExact.
+inline bool nearest(const Sphere& s, const Vec3& org, const Vec3& dir, float tnear, float& tfar, double& tExact) {
     if (surelyMisses(s, org, dir)) return false;
     glm::dvec3 o(org), d(dir);
     double t0, t1;
@@ -49,7 +50,12 @@ inline bool nearest(const Sphere& s, const Vec3& org, const Vec3& dir, float tne
     double t = t0 > tnear ? t0 : t1;
     if (t <= tnear || t >= tfar) return false;
     tfar = float(t);
+    tExact = t;
     return true;
+}
+inline bool nearest(const Sphere& s, const Vec3& org, const Vec3& dir, float tnear, float& tfar) {
+    double t;
+    return nearest(s, org, dir, tnear, tfar, t);
 }
 
 // Does the sphere cut the segment (tnear, tfar)?
