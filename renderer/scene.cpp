@@ -388,11 +388,8 @@ bool Scene::intersect(const Vec3& o, const Vec3& d, float tMin, float tMax, Hit&
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     // The spheres first: Embree then skips what lies behind the nearest one.
-    int sphere = -1;
     double sphereT = 0.0;
-    if (embree_->directSpheres)
-        for (size_t i = 0; i < spheres.size(); ++i)
-            if (nearest(spheres[i], o, d, tMin, rh.ray.tfar, sphereT)) sphere = int(i);
+    const int sphere = nearestDirectSphere(o, d, tMin, rh.ray.tfar, sphereT);
     rtcIntersect1(embree_->scene, &ctx, &rh);
     // Embree keeps a triangle at the sphere's distance rounded to float; the sphere
     // wins if its exact distance is nearer (the answer of testing it after the BVH).
@@ -469,11 +466,16 @@ int Scene::occlusionPacketWidth() const { return embree_->occlusionWidth; }
 
 RTCSceneTy* Scene::occlusionScene() const { return embree_->occlusionScene ? embree_->occlusionScene : embree_->scene; }
 
-bool Scene::directSphereNearest(const Vec3& o, const Vec3& d, float tMin, float& tFar) const {
-    bool hit = false;
+int Scene::nearestDirectSphere(const Vec3& o, const Vec3& d, float tMin, float& tFar, double& tExact) const {
+    int found = -1;
     for (size_t i = 0; embree_->directSpheres && i < spheres.size(); ++i)
-        hit = nearest(spheres[i], o, d, tMin, tFar) || hit;
-    return hit;
+        if (nearest(spheres[i], o, d, tMin, tFar, tExact)) found = int(i);
+    return found;
+}
+
+bool Scene::directSphereNearest(const Vec3& o, const Vec3& d, float tMin, float& tFar) const {
+    double tExact;
+    return nearestDirectSphere(o, d, tMin, tFar, tExact) >= 0;
 }
 
 bool Scene::directSphereBlocks(const Vec3& o, const Vec3& d, float tMin, float tMax) const {

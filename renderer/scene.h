@@ -119,6 +119,9 @@ public:
     bool directSphereBlocks(const Vec3& o, const Vec3& d, float tMin, float tMax) const;
 
 private:
+    // The nearest of the directly tested spheres in (tMin, tFar), or -1; shortens tFar
+    // and gives its distance unrounded in tExact.
+    int nearestDirectSphere(const Vec3& o, const Vec3& d, float tMin, float& tFar, double& tExact) const;
     void addMeshLights(Vec3& lo, Vec3& hi);
     void nameLights();  // area lights after their geometry (or material), others after their type
     void addSphereLights(Vec3& lo, Vec3& hi);
