@@ -1,5 +1,7 @@
 #include "film.h"
 #include <algorithm>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace pl {
 
@@ -90,13 +92,26 @@ void Film::addSplats(const std::vector<Splat>& splats, size_t begin, size_t end)
     }
 }
 
-void Film::endIteration() {
-    for (size_t i = 0; i < current_.size(); ++i) {
+void Film::foldIteration(size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
         double v = double(current_[i]) + splat_[i];
         sum_[i] += v;
         sumSq_[i] += v * v;
         current_[i] = splat_[i] = 0.f;
     }
+}
+
+void Film::endIteration() {
+    foldIteration(0, current_.size());
+    ++iterations_;
+}
+
+void Film::endIteration(tbb::task_arena& arena) {
+    constexpr size_t kGrain = size_t(1) << 15;  // floats per task: large enough that the tasks cost nothing
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, current_.size(), kGrain),
+                          [&](const tbb::blocked_range<size_t>& r) { foldIteration(r.begin(), r.end()); });
+    });
     ++iterations_;
 }
 

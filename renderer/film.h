@@ -25,6 +25,7 @@
 #include "technique_resolution.h"
 #include "image.h"
 #include "zeroed_buffer.h"
+#include <tbb/task_arena.h>
 
 namespace pl {
 
@@ -69,7 +70,10 @@ public:
     // Adds, in their order, the splats that land in pixels [begin, end); the
     // caller makes sure no other thread writes those pixels meanwhile.
     void addSplats(const std::vector<Splat>& splats, size_t begin, size_t end);
-    void endIteration();  // folds this iteration into the running sums (single-threaded)
+    // Folds this iteration into the running sums: on this thread, or in
+    // parallel bands of pixels on `arena` (the same numbers: each pixel alone).
+    void endIteration();
+    void endIteration(tbb::task_arena& arena);
     void reset();
 
     int width() const { return width_; }
@@ -96,6 +100,7 @@ public:
     size_t techniqueBytes() const;
 
 private:
+    void foldIteration(size_t begin, size_t end);  // components [begin, end) of this iteration into the sums
     int width_, height_;
     const TechniquePlan* plan_;
     bool techniqueImages_;

@@ -65,7 +65,7 @@ void ProgressiveRenderer::renderIteration() {
         return;
     }
     splats_.deposit(film_, *arena_);
-    film_.endIteration();
+    film_.endIteration(*arena_);
     seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

@@ -3,6 +3,7 @@
 // techniques that splat onto other pixels (t <= 1) too.
 #include <gtest/gtest.h>
 #include <cstring>
+#include <utility>
 #include "renderer/progressive_renderer.h"
 #include "analysis/sample_audit.h"
 #include "scenes/scene_library.h"
@@ -68,23 +69,27 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Determinism,
                                            Case{"cornell-smallvcm", Algorithm::BPT, SamplerKind::Sobol},
                                            Case{"caustic", Algorithm::LT, SamplerKind::Sobol}));
 
-// The stress suite's audited render adds its splats in the same order.
+// The stress suite's audited render adds its splats in the same order, and
+// folds each iteration into the sums on one thread, where the progressive
+// render folds bands of pixels in parallel (Film::endIteration): the same
+// means and standard errors. 192 x 128 pixels are several bands.
 TEST(Determinism, AuditedRenderSameBitsForAnyThreadCount) {
-    Scene scene = scenes::loadScene("cornell-smallvcm", 96, 64);
+    Scene scene = scenes::loadScene("cornell-smallvcm", 192, 128);
     RenderSettings st;
     st.maxLength = 5;
     BidirectionalIntegrator integ(scene, st);
     auto run = [&](int threads) {
-        Film film(96, 64, &integ.plan(), true);
+        Film film(192, 128, &integ.plan(), true);
         auditedRender(integ, film, 0, 3, 0, threads);
-        return film.image();
+        return std::make_pair(film.image(), film.standardError());
     };
-    const Image one = run(1);
-    EXPECT_TRUE(sameBits(one, run(2)));
-    EXPECT_TRUE(sameBits(one, run(4)));
+    const auto one = run(1);
+    EXPECT_TRUE(sameBits(one.first, run(2).first));
+    EXPECT_TRUE(sameBits(one.first, run(4).first));
     ProgressiveRenderer r(scene, st, false, 2);
     for (int i = 0; i < 3; ++i) r.renderIteration();
-    EXPECT_TRUE(sameBits(one, r.film().image())) << "audited and progressive renders differ";
+    EXPECT_TRUE(sameBits(one.first, r.film().image())) << "audited and progressive renders differ";
+    EXPECT_TRUE(sameBits(one.second, r.film().standardError())) << "their standard errors differ";
 }
 
 }  // namespace
