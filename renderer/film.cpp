@@ -107,9 +107,8 @@ void Film::endIteration() {
 }
 
 void Film::endIteration(tbb::task_arena& arena) {
-    constexpr size_t kGrain = size_t(1) << 15;  // floats per task: large enough that the tasks cost nothing
     arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, current_.size(), kGrain),
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, current_.size(), kFoldGrain),
                           [&](const tbb::blocked_range<size_t>& r) { foldIteration(r.begin(), r.end()); });
     });
     ++iterations_;

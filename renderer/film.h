@@ -70,8 +70,10 @@ public:
     // Adds, in their order, the splats that land in pixels [begin, end); the
     // caller makes sure no other thread writes those pixels meanwhile.
     void addSplats(const std::vector<Splat>& splats, size_t begin, size_t end);
-    // Folds this iteration into the running sums: on this thread, or in
-    // parallel bands of pixels on `arena` (the same numbers: each pixel alone).
+    // Folds this iteration into the running sums: on this thread, or on
+    // `arena` in parallel bands of kFoldGrain values (the same numbers: each
+    // value alone).
+    static constexpr size_t kFoldGrain = size_t(1) << 15;  // large enough that the tasks cost nothing
     void endIteration();
     void endIteration(tbb::task_arena& arena);
     void reset();

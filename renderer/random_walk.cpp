@@ -52,11 +52,10 @@ bool scatter(const Scene& scene, const WalkSettings& ws, Sampler& rng, const Pat
 
 }  // namespace
 
-// Flattened: every call the compiler can see (the scene query, the BSDF, the
-// MIS update) is inlined into the loop, whatever else calls them. Without it
-// GCC inlines Bsdf::sample only while the walk is its one caller; the GUI's
-// lobe drawing (vertex_lobe.cpp) is a second, and path tracing took 2.7 % longer
-// in the GUI build. The same arithmetic, the same bits.
+// Flattened: every call whose body the compiler sees (with link-time
+// optimisation: the scene query, the BSDF, the MIS update) is inlined here,
+// even where they have other callers, as Bsdf::sample has in the GUI's lobe
+// drawing. The same arithmetic, the same bits.
 [[gnu::flatten]] uint64_t randomWalk(const Scene& scene, const RecursiveMis& mis, const WalkSettings& ws, Sampler& rng,
                                      WalkRay ray, std::vector<PathVertex>& path, WalkEvents& events) {
     uint64_t rays = 0;

@@ -74,6 +74,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Determinism,
 // render folds bands of pixels in parallel (Film::endIteration): the same
 // means and standard errors. 192 x 128 pixels are several bands.
 TEST(Determinism, AuditedRenderSameBitsForAnyThreadCount) {
+    ASSERT_GT(size_t(192 * 128 * 3), 2 * Film::kFoldGrain) << "the image must span several bands";
     Scene scene = scenes::loadScene("cornell-smallvcm", 192, 128);
     RenderSettings st;
     st.maxLength = 5;
