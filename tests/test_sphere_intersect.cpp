@@ -6,10 +6,14 @@
 // spheres far from the origin and small against their coordinates, and
 // random rays. A pre-test with no slack (the wrong variant) must be caught
 // by the same search, and the pre-test must reject most rays that clearly
-// miss (else it buys nothing).
+// miss (else it buys nothing). Scene::intersect, which tests the spheres
+// before Embree's triangles, breaks a tie between the two as testing them
+// after the triangles did.
 #include <gtest/gtest.h>
+#include <limits>
 #include "renderer/rng.h"
 #include "renderer/sphere_intersect.h"
+#include "scenes/scene_builder.h"
 
 using namespace pl;
 
@@ -105,6 +109,53 @@ TEST(SphereIntersect, NearestAndBlocksFollowTheRoots) {
         hits += hit;
     });
     EXPECT_GT(hits, 1000);
+}
+
+// A sphere of radius r about the origin, a triangle in the plane x = -0.75
+// and a ray from x = -4.5 along +x, which meets the triangle at Embree's t_tri
+// (a float near 3.75, in steps of 2^-22) and the sphere at 4.5 - r (exact in
+// double; r near 0.75 moves in steps of 2^-24). With r = 4.5 - t_tri the
+// two are exactly tied: the triangle wins, as when the sphere only replaced a
+// strictly farther hit. With the next float radius the sphere's root is
+// nearer by a quarter of t_tri's float step, so it rounds onto t_tri, where
+// Embree, asked for hits up to that rounded distance, still reports the
+// triangle: the sphere must win. A rule that trusts Embree's hit at the
+// rounded distance fails the second; one that gives ties to the sphere, the first.
+Scene tieScene(float r, int& sphereMaterial, int& wallMaterial) {
+    Scene sc;
+    sphereMaterial = scenes::addMaterial(sc, scenes::diffuse("sphere", Rgb(0.5f)));
+    wallMaterial = scenes::addMaterial(sc, scenes::diffuse("wall", Rgb(0.5f), true));
+    Mesh wall = scenes::mesh(wallMaterial);
+    wall.positions = {{-0.75f, -3.f, -3.f}, {-0.75f, 3.f, -3.f}, {-0.75f, 0.f, 3.f}};
+    wall.triangles = {{0u, 1u, 2u}};
+    sc.meshes.push_back(wall);
+    if (r > 0.f) sc.spheres.push_back(scenes::sphere(Vec3(0.f), r, sphereMaterial));
+    sc.lights.push_back(scenes::pointLight(Vec3(-4.f, 0.f, 2.f), Rgb(1.f)));
+    sc.camera = scenes::cameraOf(scenes::lookAt(Vec3(-4.5f, 0.f, 0.f), Vec3(0.f), 60.f, 16, 16));
+    sc.commit();
+    return sc;
+}
+
+TEST(SphereIntersect, TieWithATriangleGoesToTheExactlyNearerSurface) {
+    const Vec3 o(-4.5f, 0.f, 0.f), d(1.f, 0.f, 0.f);
+    const float inf = std::numeric_limits<float>::infinity();
+    int sphereM = -1, wallM = -1;
+    Hit hit;
+    ASSERT_TRUE(tieScene(0.f, sphereM, wallM).intersect(o, d, 1e-4f, inf, hit));  // the wall alone
+    const float tTri = hit.t;
+    const float rTied = float(4.5 - double(tTri)), rNearer = std::nextafter(rTied, 2.f);
+    ASSERT_EQ(4.5 - double(rTied), double(tTri)) << "the tied radius must be exact";
+    ASSERT_LT(4.5 - double(rNearer), double(tTri));
+    ASSERT_EQ(float(4.5 - double(rNearer)), tTri) << "the nearer root must round onto the triangle's distance";
+
+    const Scene tied = tieScene(rTied, sphereM, wallM);
+    ASSERT_TRUE(tied.directSpheres());
+    ASSERT_TRUE(tied.intersect(o, d, 1e-4f, inf, hit));
+    EXPECT_EQ(hit.material, wallM) << "an exact tie goes to the triangle";
+    EXPECT_EQ(hit.t, tTri);
+    const Scene nearer = tieScene(rNearer, sphereM, wallM);
+    ASSERT_TRUE(nearer.intersect(o, d, 1e-4f, inf, hit));
+    EXPECT_EQ(hit.material, sphereM) << "the sphere is nearer by " << double(tTri) - (4.5 - double(rNearer));
 }
 
 }  // namespace
