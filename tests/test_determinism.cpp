@@ -71,7 +71,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Determinism,
 
 // The stress suite's audited render adds its splats in the same order, and
 // folds each iteration into the sums on one thread, where the progressive
-// render folds bands of pixels in parallel (Film::endIteration): the same
+// render folds bands of values in parallel (Film::endIteration): the same
 // means and standard errors. 192 x 128 pixels are several bands.
 TEST(Determinism, AuditedRenderSameBitsForAnyThreadCount) {
     ASSERT_GT(size_t(192 * 128 * 3), 2 * Film::kFoldGrain) << "the image must span several bands";
