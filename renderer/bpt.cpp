@@ -143,7 +143,9 @@ void BidirectionalIntegrator::walkFromLight(Sampler& rng, Context& ctx) const {
     if (!startLightSubpath(scene_, rng, y, ray, start)) return;
     const Light& light = scene_.lights[size_t(start.light)];
     const float pick = start.pick;
-    const WalkSettings ws{TransportMode::Importance, nL, light.isDelta(), settings_.russianRoulette};
+    // Light tracing reads no light vertex's reverse density (no t >= 2), unless shown or weighed explicitly.
+    const bool reverse = ctx.needDensities || merging_ || ctx.mis.techniques().withT2;
+    const WalkSettings ws{TransportMode::Importance, nL, light.isDelta(), settings_.russianRoulette, reverse};
     LightWalk events(*this, ctx, light, pick);
     ctx.sc.rays += randomWalk(scene_, ctx.mis, ws, rng, ray, y, events);
 }
@@ -198,7 +200,9 @@ void BidirectionalIntegrator::walkFromEye(Sampler& rng, Context& ctx) const {
     ray.dir = cr.dir;
     ray.pdfW = cr.pdfDirW;
     ray.cosOut = cr.cosAtCamera;
-    const WalkSettings ws{TransportMode::Radiance, nE, camera_.isPinhole(), settings_.russianRoulette};
+    // Path tracing reads no eye vertex's reverse density (no s >= 2), unless shown or weighed explicitly.
+    const bool reverse = ctx.needDensities || merging_ || ctx.mis.techniques().withS2;
+    const WalkSettings ws{TransportMode::Radiance, nE, camera_.isPinhole(), settings_.russianRoulette, reverse};
     EyeWalk events(*this, ctx);
     ctx.sc.rays += randomWalk(scene_, ctx.mis, ws, rng, ray, z, events);
 }

@@ -43,6 +43,7 @@ public:
     double lightPaths() const { return lightPaths_; }
     void setMerging(const MergeTerms& m) { vm_ = m; }
     const MergeTerms& merging() const { return vm_; }
+    const TechniqueSet& techniques() const { return set_; }
     // Whether v takes part as a merge vertex: a surface vertex that is not purely specular.
     static bool mergeable(const PathVertex& v) { return v.kind == VertexKind::Surface && !v.delta; }
 
@@ -69,6 +70,13 @@ public:
             v.dVC = gp * (vc + (merge ? vm_.misEta : 0.0) + prev.dVC * mis(prevRevW));
             v.dVM = vm_.misEta > 0.0 ? gp * (vc / etaDivisor() + (merge ? 1.0 : 0.0) + prev.dVM * mis(prevRevW)) : 0.0;
         }
+    }
+
+    // extend() without the far sums, when no technique reads them (no s >= 2
+    // for an eye vertex, no t >= 2 for a light vertex): dVCM_i only, dVC_i = dVM_i = 0.
+    void extendNearest(PathVertex& v, const PathVertex& prev, double m) const {
+        v.dVCM = prev.delta ? 0.0 : mis(m / v.pdfFwd);
+        v.dVC = v.dVM = 0.0;
     }
 
     // The first light vertex y1 after y0 ([G12] eqs. 31-33; 48-50: a delta

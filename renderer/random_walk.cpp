@@ -39,7 +39,8 @@ bool scatter(const Scene& scene, const WalkSettings& ws, Sampler& rng, const Pat
     ray.beta *= bs.f * (bs.cosGen / bs.pdfFwd);
     if (!finiteRgb(ray.beta) || isBlack(ray.beta)) return false;
     // The previous vertex's reverse density: sampled from v towards it.
-    prev.pdfRev = (prev.kind != VertexKind::Surface && ws.startIsDelta) ? 0.f : toArea(bs.pdfRev, v.p, prev);
+    if (ws.reverseDensities)
+        prev.pdfRev = (prev.kind != VertexKind::Surface && ws.startIsDelta) ? 0.f : toArea(bs.pdfRev, v.p, prev);
     ray.pdfW = bs.pdfFwd;
     ray.revW = bs.pdfRev;
     ray.cosOut = std::abs(glm::dot(v.n, bs.dir));
@@ -75,8 +76,10 @@ bool scatter(const Scene& scene, const WalkSettings& ws, Sampler& rng, const Pat
         }
         if (i == 1)
             events.startRecursion(v, prev, ray);
-        else
+        else if (ws.reverseDensities)
             mis.extend(v, prev, toArea(1.f, v.p, prev), ray.revW, 1.0);
+        else
+            mis.extendNearest(v, prev, 1.0);
         const Material& mat = scene.materials[size_t(hit.material)];
         v.bsdf.init(mat, scene.diffuseAlbedo(mat, hit.uv), hit.ng, hit.ns, -ray.dir, ws.mode);
         v.delta = v.bsdf.isDelta();

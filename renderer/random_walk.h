@@ -45,6 +45,10 @@ struct WalkSettings {
     int maxVertices = 0;        // the subpath never grows beyond this
     bool startIsDelta = false;  // v0 cannot be sampled from the other end (point light, pinhole)
     bool russianRoulette = false;
+    // Fill each vertex's reverse density pdfRev and the far sum dVC (dVM):
+    // false only when nothing reads them (path tracing's eye walk and light
+    // tracing's light walk, recursive weights, no observer), so only dVCM is kept.
+    bool reverseDensities = true;
 };
 
 // Extends `path` (holding v0, with capacity for maxVertices + 1) from `ray`.

@@ -9,13 +9,17 @@
 using namespace pl;
 
 TEST(Replay, RecordedContributionsAreTheRenderedOnes) {
+    // Path tracing and light tracing walk without the reverse densities when
+    // no observer watches (WalkSettings::reverseDensities), with them when it does.
     for (const char* name : {"cornell-smallvcm", "cornell-smallvcm-diffuse", "furnace", "cornell-smallvcm+sobol",
-                             "cornell-smallvcm+crr"}) {
+                             "cornell-smallvcm+crr", "cornell-smallvcm+pt", "cornell-smallvcm+lt"}) {
         const std::string scenePart = std::string(name).substr(0, std::string(name).find('+'));
         Scene scene = scenes::loadScene(scenePart, 20, 20);
         RenderSettings st;
         if (std::string(name).ends_with("+sobol")) st.sampler = SamplerKind::Sobol;
         if (std::string(name).ends_with("+crr")) st.connectionRoulette = 0.3;  // connection roulette
+        if (std::string(name).ends_with("+pt")) st.algorithm = Algorithm::PT;
+        if (std::string(name).ends_with("+lt")) st.algorithm = Algorithm::LT;
         st.maxLength = 7;
         st.seed = 3;
         BidirectionalIntegrator integ(scene, st);
