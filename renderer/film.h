@@ -21,6 +21,7 @@
 #include <memory>
 #include <vector>
 #include "contribution.h"
+#include "huge_page_allocator.h"
 #include "technique.h"
 #include "technique_resolution.h"
 #include "image.h"
@@ -107,9 +108,11 @@ private:
     const TechniquePlan* plan_;
     bool techniqueImages_;
     uint64_t iterations_ = 0;
-    std::vector<float> current_;       // this iteration, own-pixel contributions, RGB
-    std::vector<float> splat_;         // this iteration, splats (added in tile order), RGB
-    std::vector<double> sum_, sumSq_;  // over iterations, RGB
+    template <class T>
+    using PixelBuffer = std::vector<T, HugePageAllocator<T>>;
+    PixelBuffer<float> current_;       // this iteration, own-pixel contributions, RGB
+    PixelBuffer<float> splat_;         // this iteration, splats (added in tile order), RGB
+    PixelBuffer<double> sum_, sumSq_;  // over iterations, RGB
     // 8 floats per pixel: weighted RGB, unweighted RGB, weight sum, count.
     TechniqueResolution resolution_;
     std::vector<ZeroedBuffer> full_;   // per slot, width * height pixels, or empty

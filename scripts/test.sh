@@ -9,7 +9,7 @@ bash scripts/build.sh
 
 # Sanitizer build (clang, ASan + UBSan), shared with the fuzz phase below:
 # only the tests below and, later, the fuzzers.
-SAN_TESTS="test_error_curve test_mis test_furnace test_agreement test_point_plane test_replay test_techniques test_chi2_bsdf test_chi2_lights test_gltf_corpus test_gltf_loader"
+SAN_TESTS="test_error_curve test_mis test_furnace test_agreement test_point_plane test_replay test_techniques test_chi2_bsdf test_chi2_lights test_gltf_corpus test_gltf_loader test_huge_page_allocator"
 targets=()
 for t in $SAN_TESTS; do [ -f "tests/$t.cpp" ] && targets+=("$t"); done
 bash scripts/sanitizer_build.sh build-asan "${targets[@]}"
