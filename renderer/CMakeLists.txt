@@ -3,7 +3,7 @@ add_library(pathlab_renderer STATIC
   bsdf.cpp vertex_lobe.cpp camera.cpp film.cpp splat_tiles.cpp
   light.cpp light_triangle.cpp light_sphere.cpp light_point.cpp light_directional.cpp light_environment.cpp
   mis.cpp path_class.cpp path_expression.cpp render_settings.cpp bpt.cpp bpt_techniques.cpp connection_roulette.cpp path_densities.cpp path_recorder.cpp random_walk.cpp
-  progressive_renderer.cpp scene.cpp shadow_batch.cpp srgb.cpp technique.cpp zeroed_buffer.cpp
+  progressive_renderer.cpp scene.cpp shadow_batch.cpp srgb.cpp technique.cpp zeroed_buffer.cpp huge_page_allocator.cpp
   light_start.cpp light_subpath.cpp light_vertex_store.cpp mis_vcm.cpp vertex_merging.cpp sample_replay.cpp)
 target_include_directories(pathlab_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(pathlab_renderer PUBLIC glm::glm embree TBB::tbb PRIVATE nanoflann::nanoflann)

@@ -1,22 +1,27 @@
 // An allocator for the film's per-pixel buffers: a block of 2 MiB or more is
-// aligned to 2 MiB and, on Linux, offered transparent huge pages (madvise
-// MADV_HUGEPAGE), so that the writes scattered over the image (splats, the
-// fold of each iteration) need fewer page-table walks. Only a hint: without
-// huge pages the buffer is the same.
+// aligned to 2 MiB and offered transparent huge pages (adviseHugePages), so
+// that the writes scattered over the image (splats, the fold of each
+// iteration) need fewer page-table walks. Only a hint: without huge pages the
+// buffer is the same.
 #pragma once
 #include <cstddef>
-#include <cstdlib>
 #include <new>
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 namespace pl {
+
+constexpr size_t kHugePageBytes = size_t(2) << 20;
+
+// Asks the kernel for 2 MB pages behind [p, p + bytes) where it has them
+// (madvise MADV_HUGEPAGE on Linux; nothing elsewhere).
+void adviseHugePages(void* p, size_t bytes);
+// A block of `bytes` (>= kHugePageBytes) on a 2 MB boundary, huge pages advised; throws std::bad_alloc.
+void* allocateHugePageBlock(size_t bytes);
+void freeHugePageBlock(void* p);
 
 template <class T>
 struct HugePageAllocator {
     using value_type = T;
-    static constexpr size_t kHugePage = size_t(2) << 20;
+    static constexpr size_t kHugePage = kHugePageBytes;
 
     HugePageAllocator() = default;
     template <class U>
@@ -24,20 +29,13 @@ struct HugePageAllocator {
 
     T* allocate(size_t n) {
         const size_t bytes = n * sizeof(T);
-        if (bytes < kHugePage) return static_cast<T*>(::operator new(bytes));
-        const size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-        void* p = std::aligned_alloc(kHugePage, rounded);
-        if (!p) throw std::bad_alloc();
-#if defined(__linux__)
-        madvise(p, rounded, MADV_HUGEPAGE);
-#endif
-        return static_cast<T*>(p);
+        return static_cast<T*>(bytes < kHugePage ? ::operator new(bytes) : allocateHugePageBlock(bytes));
     }
     void deallocate(T* p, size_t n) {
         if (n * sizeof(T) < kHugePage)
             ::operator delete(p);
         else
-            std::free(p);
+            freeHugePageBlock(p);
     }
     template <class U>
     bool operator==(const HugePageAllocator<U>&) const {

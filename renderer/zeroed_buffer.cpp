@@ -1,4 +1,5 @@
 #include "zeroed_buffer.h"
+#include "huge_page_allocator.h"
 #include <sys/mman.h>
 #include <new>
 #include <utility>
@@ -12,7 +13,7 @@ ZeroedBuffer::ZeroedBuffer(size_t count) : count_(count), bytes_(count * sizeof(
     data_ = static_cast<float*>(p);
     // 2 MB pages where the kernel has them: samples land all over the
     // technique buffers, and 4 KB pages would miss the TLB on most of them.
-    (void)madvise(p, bytes_, MADV_HUGEPAGE);
+    adviseHugePages(p, bytes_);
 }
 
 ZeroedBuffer::~ZeroedBuffer() { release(); }
