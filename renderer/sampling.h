@@ -1,14 +1,15 @@
 // Warping functions from [0,1)^2 and their densities (solid angle or area).
 #pragma once
+#include "sin_cos.h"
 #include "vecmath.h"
 
 namespace pl {
 
 // Cosine-weighted hemisphere about +z: pdf = cos(theta) / pi.
 inline Vec3 sampleCosineHemisphere(float u1, float u2) {
-    float phi = 2.f * kPi * u1;
+    const SinCos phi = sinCosTurns(u1);  // phi = 2 pi u1
     float r = std::sqrt(u2);
-    return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.f, 1.f - u2))};
+    return {r * phi.cos, r * phi.sin, std::sqrt(std::max(0.f, 1.f - u2))};
 }
 inline float pdfCosineHemisphere(float cosTheta) { return std::max(cosTheta, 0.f) * kInvPi; }
 
@@ -16,8 +17,8 @@ inline float pdfCosineHemisphere(float cosTheta) { return std::max(cosTheta, 0.f
 inline Vec3 sampleUniformSphere(float u1, float u2) {
     float z = 1.f - 2.f * u1;
     float r = std::sqrt(std::max(0.f, 1.f - z * z));
-    float phi = 2.f * kPi * u2;
-    return {r * std::cos(phi), r * std::sin(phi), z};
+    const SinCos phi = sinCosTurns(u2);  // phi = 2 pi u2
+    return {r * phi.cos, r * phi.sin, z};
 }
 
 // Uniform spherical cap about +z with 1 - cos(theta) <= oneMinusCosMax:
@@ -27,17 +28,17 @@ inline Vec3 sampleUniformSphere(float u1, float u2) {
 inline Vec3 sampleUniformCap(float u1, float u2, float oneMinusCosMax) {
     float w = u1 * oneMinusCosMax;
     float sinT = std::sqrt(std::max(0.f, w * (2.f - w)));
-    float phi = 2.f * kPi * u2;
-    return {sinT * std::cos(phi), sinT * std::sin(phi), 1.f - w};
+    const SinCos phi = sinCosTurns(u2);  // phi = 2 pi u2
+    return {sinT * phi.cos, sinT * phi.sin, 1.f - w};
 }
 inline float pdfUniformCap(float oneMinusCosMax) { return 1.f / (2.f * kPi * oneMinusCosMax); }
 
 // Phong lobe cos^n(alpha) about +z: pdf = (n+1)/(2 pi) cos^n(alpha).
 inline Vec3 samplePowerCosine(float u1, float u2, float n) {
-    float phi = 2.f * kPi * u1;
+    const SinCos phi = sinCosTurns(u1);  // phi = 2 pi u1
     float cosA = std::pow(u2, 1.f / (n + 1.f));
     float sinA = std::sqrt(std::max(0.f, 1.f - cosA * cosA));
-    return {sinA * std::cos(phi), sinA * std::sin(phi), cosA};
+    return {sinA * phi.cos, sinA * phi.sin, cosA};
 }
 inline float pdfPowerCosine(float cosA, float n) {
     return cosA <= 0.f ? 0.f : (n + 1.f) * (0.5f * kInvPi) * std::pow(cosA, n);
@@ -53,15 +54,16 @@ inline Vec2 sampleUniformTriangle(float u1, float u2) {
 inline Vec2 sampleConcentricDisk(float u1, float u2) {
     float a = 2.f * u1 - 1.f, b = 2.f * u2 - 1.f;
     if (a == 0.f && b == 0.f) return {0.f, 0.f};
-    float r, phi;
+    float r, turns;  // phi = 2 pi turns
     if (a * a > b * b) {
         r = a;
-        phi = (kPi / 4.f) * (b / a);
+        turns = 0.125f * (b / a);
     } else {
         r = b;
-        phi = (kPi / 2.f) - (kPi / 4.f) * (a / b);
+        turns = 0.25f - 0.125f * (a / b);
     }
-    return {r * std::cos(phi), r * std::sin(phi)};
+    const SinCos phi = sinCosTurns(turns);
+    return {r * phi.cos, r * phi.sin};
 }
 
 // Solid angle density at x -> area density at y: p_A = p_w |cos theta_y| / d^2.
