@@ -14,7 +14,7 @@ inline float cosAlpha(const Vec3& wFixLocal, const Vec3& wGenLocal) {
     return glm::dot(mirrorLocal(wFixLocal), wGenLocal);
 }
 inline Rgb eval(const Rgb& rho, float n, float cosA) {
-    return cosA <= 0.f ? Rgb(0.f) : rho * ((n + 2.f) * 0.5f * kInvPi * std::pow(cosA, n));
+    return cosA <= 0.f ? Rgb(0.f) : rho * ((n + 2.f) * 0.5f * kInvPi * powCosine(cosA, n));
 }
 inline float pdf(float n, float cosA) { return pdfPowerCosine(cosA, n); }
 // eval() and pdf() together, the same numbers from one cos^n.
@@ -24,7 +24,7 @@ inline void evalAndPdf(const Rgb& rho, float n, float cosA, Rgb& f, float& p) {
         p = 0.f;
         return;
     }
-    const float cosN = std::pow(cosA, n);
+    const float cosN = powCosine(cosA, n);
     f = rho * ((n + 2.f) * 0.5f * kInvPi * cosN);
     p = (n + 1.f) * (0.5f * kInvPi) * cosN;
 }

@@ -33,6 +33,17 @@ inline Vec3 sampleUniformCap(float u1, float u2, float oneMinusCosMax) {
 }
 inline float pdfUniformCap(float oneMinusCosMax) { return 1.f / (2.f * kPi * oneMinusCosMax); }
 
+// cos^n for the Phong lobe: a whole n up to 4096 (SmallVCM's 90) by repeated
+// squaring in double, a dozen products, as exact as std::pow (the float
+// nearest cos^n, but for the last bit) and no library call; any other n by std::pow.
+inline float powCosine(float cosA, float n) {
+    if (!(n >= 0.f && n <= 4096.f) || float(int(n)) != n) return std::pow(cosA, n);
+    double r = 1.0, x = cosA;  // in double: the squarings' rounding stays far below float's
+    for (unsigned e = unsigned(n); e; e >>= 1, x *= x)
+        if (e & 1u) r *= x;
+    return float(r);
+}
+
 // Phong lobe cos^n(alpha) about +z: pdf = (n+1)/(2 pi) cos^n(alpha).
 inline Vec3 samplePowerCosine(float u1, float u2, float n) {
     const SinCos phi = sinCosTurns(u1);  // phi = 2 pi u1
@@ -41,7 +52,7 @@ inline Vec3 samplePowerCosine(float u1, float u2, float n) {
     return {sinA * phi.cos, sinA * phi.sin, cosA};
 }
 inline float pdfPowerCosine(float cosA, float n) {
-    return cosA <= 0.f ? 0.f : (n + 1.f) * (0.5f * kInvPi) * std::pow(cosA, n);
+    return cosA <= 0.f ? 0.f : (n + 1.f) * (0.5f * kInvPi) * powCosine(cosA, n);
 }
 
 // Uniform point on a triangle (barycentrics b1, b2); pdf = 1 / area.
