@@ -1,5 +1,6 @@
 // Warping functions from [0,1)^2 and their densities (solid angle or area).
 #pragma once
+#include "pow_cosine.h"
 #include "sin_cos.h"
 #include "vecmath.h"
 
@@ -32,17 +33,6 @@ inline Vec3 sampleUniformCap(float u1, float u2, float oneMinusCosMax) {
     return {sinT * phi.cos, sinT * phi.sin, 1.f - w};
 }
 inline float pdfUniformCap(float oneMinusCosMax) { return 1.f / (2.f * kPi * oneMinusCosMax); }
-
-// cos^n for the Phong lobe: a whole n up to 4096 (SmallVCM's 90) by repeated
-// squaring in double, a dozen products, as exact as std::pow (the float
-// nearest cos^n, but for the last bit) and no library call; any other n by std::pow.
-inline float powCosine(float cosA, float n) {
-    if (!(n >= 0.f && n <= 4096.f) || float(int(n)) != n) return std::pow(cosA, n);
-    double r = 1.0, x = cosA;  // in double: the squarings' rounding stays far below float's
-    for (unsigned e = unsigned(n); e; e >>= 1, x *= x)
-        if (e & 1u) r *= x;
-    return float(r);
-}
 
 // Phong lobe cos^n(alpha) about +z: pdf = (n+1)/(2 pi) cos^n(alpha).
 inline Vec3 samplePowerCosine(float u1, float u2, float n) {

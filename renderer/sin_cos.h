@@ -1,11 +1,12 @@
 // sin and cos of an angle given in turns, phi = 2 pi u, for the warping
-// functions (sampling.h), whose angles all come from a sample in [0, 1).
-// The turn splits exactly into a quadrant q and a remainder f in
-// [-1/2, 1/2] (4u - q is exact in float), so the polynomials need only
-// |x| <= pi/4 and no argument reduction; both are Cephes' sinf/cosf
-// minimax polynomials. Within 1.1e-7 of the exact sin and cos of 2 pi u,
-// closer than std::sin(2 pi u) in float (4e-7: 2 pi u rounds first), and
-// inline and branch-free, a fraction of a libm call (tests/test_sin_cos.cpp).
+// functions (sampling.h): their angles come from a sample in [0, 1), the
+// concentric disk's from [-1/8, 3/8]. The turn splits exactly into a quarter
+// turn q and a remainder f in [-1/2, 1/2] quarter turns (4u - q is exact in
+// float), so the polynomials need only |x| <= pi/4 and no argument
+// reduction; both are Cephes' sinf/cosf minimax polynomials. Within 1.1e-7
+// of the exact sin and cos of 2 pi u, closer than std::sin(2 pi u) in float
+// (4e-7: 2 pi u rounds first), and inline and branch-free, a fraction of a
+// libm call (tests/test_sin_cos.cpp).
 #pragma once
 #include <bit>
 #include <cstdint>
@@ -17,11 +18,12 @@ struct SinCos {
     float cos = 1.f;
 };
 
-// sin(2 pi u), cos(2 pi u) for u in [-1, 1].
+// sin(2 pi u), cos(2 pi u) for |u| < 2^20.
 inline SinCos sinCosTurns(float u) {
     const float t = 4.f * u;
-    const int q = int(t + 8.5f) - 8;  // nearest quarter turn (8: keep the truncation's argument positive)
-    const float x = (t - float(q)) * 1.57079632679489662f;  // |x| <= pi/4
+    const float qf = (t + 0x1.8p23f) - 0x1.8p23f;  // the nearest quarter turn: float's own rounding to an integer
+    const int q = int(qf);
+    const float x = (t - qf) * 1.57079632679489662f;  // |x| <= pi/4
     const float z = x * x;
     const float s = x + x * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
     const float c =

@@ -1,6 +1,7 @@
 // sin and cos of 2 pi u (renderer/sin_cos.h) against the double-precision
-// functions: every float u of the sampling range checked on a fine grid, the
-// quadrant boundaries and the ends exactly, and the unit length the warping
+// functions: a grid of 2^23 + 1 points of [-1, 1] (step 2^-22), the 64 floats
+// either side of every eighth of a turn (where the nearest quarter turn
+// changes), the quarter turns exactly, and the unit length the warping
 // functions rely on.
 #include <gtest/gtest.h>
 #include <cmath>
@@ -10,7 +11,7 @@
 using namespace pl;
 
 namespace {
-constexpr double kTolerance = 1.2e-7;  // the polynomials' bound on |x| <= pi/4 and the rounding of x
+constexpr double kTolerance = 1.1e-7;  // the polynomials on |x| <= pi/4 and the rounding of x (1.07e-7 at worst)
 
 double errorAt(float u) {
     const SinCos r = sinCosTurns(u);
