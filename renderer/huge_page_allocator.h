@@ -21,18 +21,16 @@ void freeHugePageBlock(void* p);
 template <class T>
 struct HugePageAllocator {
     using value_type = T;
-    static constexpr size_t kHugePage = kHugePageBytes;
-
     HugePageAllocator() = default;
     template <class U>
     HugePageAllocator(const HugePageAllocator<U>&) {}
 
     T* allocate(size_t n) {
         const size_t bytes = n * sizeof(T);
-        return static_cast<T*>(bytes < kHugePage ? ::operator new(bytes) : allocateHugePageBlock(bytes));
+        return static_cast<T*>(bytes < kHugePageBytes ? ::operator new(bytes) : allocateHugePageBlock(bytes));
     }
     void deallocate(T* p, size_t n) {
-        if (n * sizeof(T) < kHugePage)
+        if (n * sizeof(T) < kHugePageBytes)
             ::operator delete(p);
         else
             freeHugePageBlock(p);

@@ -10,6 +10,7 @@
 #pragma once
 #include <bit>
 #include <cstdint>
+#include "vecmath.h"
 
 namespace pl {
 
@@ -23,7 +24,7 @@ inline SinCos sinCosTurns(float u) {
     const float t = 4.f * u;
     const float qf = (t + 0x1.8p23f) - 0x1.8p23f;  // the nearest quarter turn: float's own rounding to an integer
     const int q = int(qf);
-    const float x = (t - qf) * 1.57079632679489662f;  // |x| <= pi/4
+    const float x = (t - qf) * (0.5f * kPi);  // |x| <= pi/4
     const float z = x * x;
     const float s = x + x * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
     const float c =

@@ -10,7 +10,7 @@
 using namespace pl;
 
 namespace {
-constexpr size_t kHuge = HugePageAllocator<float>::kHugePage;
+constexpr size_t kHuge = kHugePageBytes;
 bool onHugePage(const void* p) { return reinterpret_cast<uintptr_t>(p) % kHuge == 0; }
 }  // namespace
 
