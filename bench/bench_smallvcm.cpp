@@ -90,7 +90,7 @@ struct Samples {
 void smallvcmRun(const Options& o, const std::string& algo, Samples& s) {
     const std::string out = o.workDir + "/smallvcm-" + algo + ".hdr";
     std::fprintf(stderr, "pathlab-bench: smallvcm %s ...\n", algo.c_str());  // progress
-    SmallVcmRun r = runSmallVcm(o.smallvcm, algo, o.spp, 0, out);
+    SmallVcmRun r = runSmallVcm(o.smallvcm, algo, o.spp, 0, out, o.threads);
     s.v["smallvcm " + algo + " samples/s"].push_back(double(o.spp) * 512 * 512 / r.wallSeconds * 1e-6);
     s.v["smallvcm " + algo + " s/iteration"].push_back(r.wallSeconds / o.spp);
     s.v["smallvcm " + algo + " peak MB"].push_back(r.peakMB);
@@ -249,9 +249,9 @@ void runEqualTime(const Options& o, const Image& reference) {
     std::vector<double> ours, theirs, ratio, tOurs, tTheirs, iterations;
     EqualTimeResult last;
     for (int i = 0; i < o.runs; ++i) {
-        last = equalTime(o.smallvcm, o.equalTime, int(sysconf(_SC_NPROCESSORS_ONLN)), reference, o.workDir, o.threads,
-                         o.imageDir, o.sampler == "sobol" ? SamplerKind::Sobol : SamplerKind::Independent,
-                         o.connectionRoulette);
+        last = equalTime(o.smallvcm, o.equalTime, o.threads > 0 ? o.threads : int(sysconf(_SC_NPROCESSORS_ONLN)),
+                         reference, o.workDir, o.threads, o.imageDir,
+                         o.sampler == "sobol" ? SamplerKind::Sobol : SamplerKind::Independent, o.connectionRoulette);
         ours.push_back(last.relMsePathLab);
         theirs.push_back(last.relMseSmallVcm);
         ratio.push_back(last.relMsePathLab / last.relMseSmallVcm);
@@ -331,7 +331,8 @@ int main(int argc, char** argv) {
         [](const CLI::App*, const CLI::Error& e) { return std::string("pathlab-bench: ") + e.what() + "\n"; });
     Options o;
     cli.add_option("--spp", o.spp, "samples per pixel (iterations) per configuration")->capture_default_str();
-    cli.add_option("--threads", o.threads, "0 = all cores")->capture_default_str();
+    cli.add_option("--threads", o.threads, "threads of PathLab and of SmallVCM (OMP_NUM_THREADS); 0 = all cores")
+        ->capture_default_str();
     cli.add_option("--scene", o.scene)->capture_default_str();
     cli.add_option("--runs", o.runs, "runs of every configuration (medians, min-max)")->capture_default_str();
     cli.add_option("--smallvcm", o.smallvcm, "a SmallVCM binary to run in this call");
@@ -365,6 +366,8 @@ int main(int argc, char** argv) {
         return cli.exit(e) == 0 ? 0 : 2;
     }
     if (o.runs < 1 || o.runs > 1000) return fail("--runs " + std::to_string(o.runs) + ": must be 1 to 1000");
+    if (o.threads < 0 || o.threads > 1024)
+        return fail("--threads " + std::to_string(o.threads) + ": must be 0 (all cores) to 1024");
     if (o.spp < 1) return fail("--spp " + std::to_string(o.spp) + ": must be at least 1");
     if (o.equalTime < 0 || o.referenceIterations < 1)
         return fail("--equal-time and --reference-iterations: must be positive");

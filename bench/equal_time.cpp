@@ -69,7 +69,7 @@ EqualTimeResult equalTime(const std::string& smallvcm, double seconds, int cpus,
                           double connectionRoulette) {
     EqualTimeResult res;
     const std::string out = workDir + "/smallvcm-bpt-equal-time.hdr";
-    res.smallvcmSeconds = runSmallVcm(smallvcm, "bpt", 0, seconds * cpus, out).wallSeconds;
+    res.smallvcmSeconds = runSmallVcm(smallvcm, "bpt", 0, seconds * cpus, out, threads).wallSeconds;
     const Image theirs = readImage(out);
     const Image ours = renderPathLab(res.smallvcmSeconds, threads, sampler, connectionRoulette, res);
     res.relMseSmallVcm = errorMetrics(theirs, reference).relMse;
