@@ -59,6 +59,7 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" 
   endif()
 endif()
 
+include(cmake/x86_64_v3.cmake)
 add_subdirectory(renderer)
 add_subdirectory(io)
 add_subdirectory(analysis)

@@ -26,6 +26,7 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     set(codegen -mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
   endif()
+  list(APPEND codegen ${PATHLAB_X86_64_V3_FLAGS})  # cmake/x86_64_v3.cmake: the same bits
   target_compile_options(pathlab_renderer PRIVATE ${codegen})
   if(PATHLAB_LTO)  # CMakeLists.txt: the code is generated at the link, with the same options
     target_compile_options(pathlab_renderer PRIVATE -flto=auto)
