@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 #include "analysis/error_metrics.h"
+#include "cpu_affinity.h"
 #include "equal_time.h"
 #include "io/image_file.h"
 #include "pathlab_run.h"
@@ -249,8 +250,7 @@ void runEqualTime(const Options& o, const Image& reference) {
     std::vector<double> ours, theirs, ratio, tOurs, tTheirs, iterations;
     EqualTimeResult last;
     for (int i = 0; i < o.runs; ++i) {
-        last = equalTime(o.smallvcm, o.equalTime, o.threads > 0 ? o.threads : int(sysconf(_SC_NPROCESSORS_ONLN)),
-                         reference, o.workDir, o.threads, o.imageDir,
+        last = equalTime(o.smallvcm, o.equalTime, availableCpus(), reference, o.workDir, o.threads, o.imageDir,
                          o.sampler == "sobol" ? SamplerKind::Sobol : SamplerKind::Independent, o.connectionRoulette);
         ours.push_back(last.relMsePathLab);
         theirs.push_back(last.relMseSmallVcm);
@@ -331,7 +331,8 @@ int main(int argc, char** argv) {
         [](const CLI::App*, const CLI::Error& e) { return std::string("pathlab-bench: ") + e.what() + "\n"; });
     Options o;
     cli.add_option("--spp", o.spp, "samples per pixel (iterations) per configuration")->capture_default_str();
-    cli.add_option("--threads", o.threads, "threads of PathLab and of SmallVCM (OMP_NUM_THREADS); 0 = all cores")
+    cli.add_option("--threads", o.threads,
+                   "PathLab's and SmallVCM's threads: the bench runs on the first N CPUs it may use; 0 = all")
         ->capture_default_str();
     cli.add_option("--scene", o.scene)->capture_default_str();
     cli.add_option("--runs", o.runs, "runs of every configuration (medians, min-max)")->capture_default_str();
@@ -377,6 +378,17 @@ int main(int argc, char** argv) {
         if (std::string e = checkSmallVcmBinary(o.smallvcm); !e.empty()) return fail(e);
     } else if (o.equalTime > 0 || o.vcm) {
         return fail("--equal-time and --vcm run SmallVCM: give --smallvcm PATH");
+    }
+    if (o.threads > 0) {  // the whole bench on N CPUs: every renderer it starts inherits them
+        try {
+            const cpu_set_t cpus = firstCpus(o.threads);
+            if (CPU_COUNT(&cpus) < o.threads)
+                return fail("--threads " + std::to_string(o.threads) + ": this process may run on only " +
+                            std::to_string(CPU_COUNT(&cpus)) + " CPU(s)");
+            runOn(cpus);
+        } catch (const std::exception& e) {
+            return fail(std::string("--threads: ") + e.what());
+        }
     }
     if (!o.imageDir.empty()) {  // before minutes of rendering, not after
         std::error_code ec;

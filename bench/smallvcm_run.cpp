@@ -1,6 +1,6 @@
 #include "smallvcm_run.h"
+#include "cpu_affinity.h"
 #include <fcntl.h>
-#include <sched.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -11,25 +11,8 @@
 
 namespace pl::bench {
 
-namespace {
-
-// The first `threads` of the CPUs this process may run on (all of them if
-// `threads` is 0 or more than there are).
-cpu_set_t firstCpus(int threads) {
-    cpu_set_t all, some;
-    CPU_ZERO(&all);
-    CPU_ZERO(&some);
-    if (sched_getaffinity(0, sizeof all, &all) != 0) throw std::runtime_error("smallvcm: sched_getaffinity failed");
-    int kept = 0;
-    for (int c = 0; c < CPU_SETSIZE; ++c)
-        if (CPU_ISSET(c, &all) && (threads <= 0 || kept < threads)) {
-            CPU_SET(c, &some);
-            ++kept;
-        }
-    return some;
-}
-
-}  // namespace
+// The child's own exit codes, before SmallVCM runs (the shell's conventions).
+constexpr int kNoAffinity = 126, kNoExec = 127;
 
 std::string checkSmallVcmBinary(const std::string& binary) {
     struct stat st {};
@@ -49,16 +32,16 @@ SmallVcmRun runSmallVcm(const std::string& binary, const std::string& algorithm,
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    const cpu_set_t cpus = firstCpus(threads);
+    const cpu_set_t cpus = threads > 0 ? firstCpus(threads) : cpu_set_t{};  // its thread count: omp_get_num_procs()
     auto t0 = std::chrono::steady_clock::now();
     pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("smallvcm: fork failed");
     if (pid == 0) {
         int devnull = open("/dev/null", O_WRONLY);
         if (devnull >= 0) dup2(devnull, STDOUT_FILENO);  // its progress line
-        sched_setaffinity(0, sizeof cpus, &cpus);        // its thread count: omp_get_num_procs()
+        if (threads > 0 && sched_setaffinity(0, sizeof cpus, &cpus) != 0) _exit(kNoAffinity);
         execv(binary.c_str(), argv.data());
-        _exit(127);
+        _exit(kNoExec);
     }
     int status = 0;
     rusage u{};
@@ -66,9 +49,13 @@ SmallVcmRun runSmallVcm(const std::string& binary, const std::string& algorithm,
     SmallVcmRun run;
     run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     run.peakMB = u.ru_maxrss / 1024.0;
+    const std::string what = "smallvcm " + binary + " -a " + algorithm;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == kNoExec) throw std::runtime_error(what + ": could not be started");
+    if (WIFEXITED(status) && WEXITSTATUS(status) == kNoAffinity)
+        throw std::runtime_error(what + ": could not be kept on " + std::to_string(threads) + " CPU(s)");
+    if (WIFSIGNALED(status)) throw std::runtime_error(what + ": killed by signal " + std::to_string(WTERMSIG(status)));
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw std::runtime_error("smallvcm " + binary + " -a " + algorithm + ": exited with status " +
-                                 std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+        throw std::runtime_error(what + ": exited with status " + std::to_string(WEXITSTATUS(status)));
     return run;
 }
 

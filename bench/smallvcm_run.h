@@ -14,10 +14,10 @@ struct SmallVcmRun {
 
 // `algorithm`: SmallVCM's -a (pt, bpt, vcm, ...); exactly one of iterations > 0
 // (-i) or cpuSeconds > 0 (-t); `output`: -o (.hdr or .bmp).
-// `threads` > 0: the child runs on that many of this process's CPUs (its
-// affinity), and SmallVCM, which starts one thread per omp_get_num_procs(),
-// on as many threads; 0: on all of them. Throws
-// std::runtime_error (one line) when the binary cannot run or fails.
+// `threads` > 0: the child runs on the first that many of this thread's CPUs
+// (bench/cpu_affinity.h), and SmallVCM, which starts one thread per
+// omp_get_num_procs(), on as many threads; 0: on all of them. Throws
+// std::runtime_error (one line, naming the binary) when it cannot start or fails.
 SmallVcmRun runSmallVcm(const std::string& binary, const std::string& algorithm, int iterations, double cpuSeconds,
                         const std::string& output, int threads = 0);
 

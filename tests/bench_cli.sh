@@ -26,6 +26,7 @@ expect 2 "\-\-runs = abc" -- --runs abc
 expect 2 "\-\-spp 0" -- --spp 0
 expect 2 "\-\-threads -1: must be 0 (all cores) to 1024" -- --threads -1
 expect 2 "\-\-threads 5000: must be 0 (all cores) to 1024" -- --threads 5000
+expect 2 "\-\-threads 1000: this process may run on only" -- --threads 1000
 expect 2 "give --smallvcm PATH" -- --equal-time 5
 expect 2 "missing.exr" -- --smallvcm /bin/true --equal-time 1 --reference "$tmp/missing.exr"
 expect 2 "\-\-sampler: halton not in" -- --sampler halton
