@@ -11,7 +11,8 @@ dir=${1:-build-profile}
 mkdir -p "$dir"
 dir=$(cd -P "$dir" && pwd -P)
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPATHLAB_GUI=OFF -DPATHLAB_TESTS=OFF \
-    -DPATHLAB_BENCH=OFF -DPATHLAB_PROFILE=generate -DPATHLAB_PROFILE_DIR="$dir/gcda" >/dev/null
+    -DPATHLAB_BENCH=OFF -DPATHLAB_PROFILE=generate -DPATHLAB_PROFILE_DIR="$dir/gcda" \
+    -DPATHLAB_X86_64_V3="${PATHLAB_X86_64_V3:-AUTO}" >/dev/null
 cmake --build "$dir" -j"$(nproc)" --target pathlab
 stamp=$dir/trained
 profiles="$dir/gcda/renderer#CMakeFiles#pathlab_renderer.dir#"
