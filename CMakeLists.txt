@@ -47,7 +47,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # Link-time optimisation of renderer/ into every program that links it (GCC,
 # Release): inlining across the renderer's files (the shadow rays into the
 # connections, the BSDFs into the walk). The same arithmetic, so the same image
-# bits (x86-64's baseline has no FMA to contract into; the image-hash tests
+# bits (no FMA contraction: the x86-64 baseline has no FMA, and the x86-64-v3
+# build turns contraction off, cmake/x86_64_v3.cmake; the image-hash tests
 # run on the optimised code).
 set(PATHLAB_LTO OFF)
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT PATHLAB_SANITIZE

@@ -368,7 +368,7 @@ int main(int argc, char** argv) {
     }
     if (o.runs < 1 || o.runs > 1000) return fail("--runs " + std::to_string(o.runs) + ": must be 1 to 1000");
     if (o.threads < 0 || o.threads > 1024)
-        return fail("--threads " + std::to_string(o.threads) + ": must be 0 (all cores) to 1024");
+        return fail("--threads " + std::to_string(o.threads) + ": must be 0 (all CPUs) to 1024");
     if (o.spp < 1) return fail("--spp " + std::to_string(o.spp) + ": must be at least 1");
     if (o.equalTime < 0 || o.referenceIterations < 1)
         return fail("--equal-time and --reference-iterations: must be positive");

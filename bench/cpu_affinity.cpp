@@ -1,6 +1,7 @@
 #include "cpu_affinity.h"
 #include <cerrno>
 #include <cstring>
+#include <unistd.h>
 #include <stdexcept>
 #include <string>
 
@@ -32,7 +33,9 @@ cpu_set_t firstCpus(int n) {
 }
 
 int availableCpus() {
-    const cpu_set_t all = currentCpus();
+    cpu_set_t all;
+    CPU_ZERO(&all);
+    if (sched_getaffinity(0, sizeof all, &all) != 0) return int(sysconf(_SC_NPROCESSORS_ONLN));  // > 1024 CPUs
     return CPU_COUNT(&all);
 }
 

@@ -12,7 +12,8 @@ namespace pl::bench {
 // or there are fewer. Throws std::runtime_error when the mask cannot be read.
 cpu_set_t firstCpus(int n);
 
-// How many CPUs this thread may run on (its affinity mask).
+// How many CPUs this thread may run on (its affinity mask; the online CPUs
+// where the mask does not fit a cpu_set_t).
 int availableCpus();
 
 // Keeps the calling thread, and the threads and processes it starts after

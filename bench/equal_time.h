@@ -20,7 +20,7 @@ struct EqualTimeResult {
 
 // SmallVCM runs first (its -t is CPU time: `seconds` x `cpus`); PathLab then
 // renders whole iterations until its wall time is closest to SmallVCM's
-// measured wall time; both on `threads` (0: all cores). `workDir` receives SmallVCM's image; `imageDir` (if not
+// measured wall time; both on `threads` (0: all CPUs). `workDir` receives SmallVCM's image; `imageDir` (if not
 // empty) PNGs of both images and the reference.
 // `sampler`: PathLab's random numbers (SmallVCM's are always independent);
 // `connectionRoulette`: PathLab's RenderSettings::connectionRoulette (0: off).

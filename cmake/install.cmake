@@ -17,7 +17,8 @@ set(CPACK_PACKAGE_VERSION 0.1.0)
 set(CPACK_PACKAGE_CONTACT "PathLab maintainers <pathlab@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "teaching renderer for the path integral and bidirectional path tracing")
 set(CPACK_GENERATOR DEB)
-if(PATHLAB_X86_64_V3_FLAGS)  # cmake/x86_64_v3.cmake
+if(PATHLAB_X86_64_V3_FLAGS)  # cmake/x86_64_v3.cmake: the package says so itself
+  string(APPEND CPACK_PACKAGE_DESCRIPTION_SUMMARY " (built for x86-64-v3 CPUs: AVX2, FMA, BMI2)")
   message(STATUS "a package of this build runs on x86-64-v3 CPUs only (PATHLAB_X86_64_V3=OFF: on any x86-64)")
 endif()
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)

@@ -7,7 +7,8 @@
 # every product rounded as before, so the images are the same bits either way
 # (tests/test_image_hashes); what changes is the instructions (VEX: three
 # operands, fewer register copies). The check's result is cached: a build
-# directory moved to another machine checks again with `cmake --fresh`.
+# directory moved to another machine checks again after
+# `cmake -U PATHLAB_MACHINE_RUNS_X86_64_V3 build`.
 set(PATHLAB_X86_64_V3 AUTO CACHE STRING "renderer/ for x86-64-v3: AUTO (if this machine runs it), ON or OFF")
 set_property(CACHE PATHLAB_X86_64_V3 PROPERTY STRINGS AUTO ON OFF)
 if(NOT PATHLAB_X86_64_V3 MATCHES "^(AUTO|ON|OFF)$")
@@ -15,7 +16,9 @@ if(NOT PATHLAB_X86_64_V3 MATCHES "^(AUTO|ON|OFF)$")
 endif()
 set(PATHLAB_X86_64_V3_FLAGS "")
 set(why "")
-if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" OR NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Release" OR PATHLAB_SANITIZE OR PATHLAB_TSAN)
+  set(why "not an optimised Release build")  # renderer/CMakeLists.txt's condition
+elseif(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" OR NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   if(PATHLAB_X86_64_V3 STREQUAL "ON")
     message(FATAL_ERROR "PATHLAB_X86_64_V3=ON needs an x86-64 target and GCC or Clang")
   endif()
@@ -33,11 +36,17 @@ elseif(PATHLAB_X86_64_V3 STREQUAL "AUTO")
     # Compiled for x86-64-v3 itself, so a machine without it fails (an illegal
     # instruction) or reports the missing features.
     check_cxx_source_runs([[
+      #include <cpuid.h>
       int main() {
         __builtin_cpu_init();
       #if defined(__clang__) || __GNUC__ < 12
+        unsigned a, b, c, d, movbeF16c, lzcnt;
+        __get_cpuid(1, &a, &b, &c, &d);
+        movbeF16c = c & (1u << 22) && c & (1u << 29);  // MOVBE, F16C
+        __get_cpuid(0x80000001u, &a, &b, &c, &d);
+        lzcnt = c & (1u << 5);                     // LZCNT
         return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
-               __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") ? 0 : 1;
+               __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") && movbeF16c && lzcnt ? 0 : 1;
       #else
         return __builtin_cpu_supports("x86-64-v3") ? 0 : 1;
       #endif

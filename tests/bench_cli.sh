@@ -24,8 +24,8 @@ expect 2 "\-\-runs 0: must be 1 to 1000" -- --runs 0
 expect 2 "\-\-runs -3: must be 1 to 1000" -- --runs -3
 expect 2 "\-\-runs = abc" -- --runs abc
 expect 2 "\-\-spp 0" -- --spp 0
-expect 2 "\-\-threads -1: must be 0 (all cores) to 1024" -- --threads -1
-expect 2 "\-\-threads 5000: must be 0 (all cores) to 1024" -- --threads 5000
+expect 2 "\-\-threads -1: must be 0 (all CPUs) to 1024" -- --threads -1
+expect 2 "\-\-threads 5000: must be 0 (all CPUs) to 1024" -- --threads 5000
 expect 2 "\-\-threads 1000: this process may run on only" -- --threads 1000
 expect 2 "give --smallvcm PATH" -- --equal-time 5
 expect 2 "missing.exr" -- --smallvcm /bin/true --equal-time 1 --reference "$tmp/missing.exr"

@@ -93,3 +93,23 @@ TEST(BenchCpuAffinity, FirstCpusAndRunOn) {
     EXPECT_EQ(seen, 1);
     EXPECT_EQ(availableCpus(), all);
 }
+
+// A binary that exits 127 itself (as a shell does for a missing command) is a
+// failed run; a binary that cannot be started says why.
+TEST(BenchSmallVcmRun, ExitCodesAreNotMistakenForStartFailures) {
+    StandIn s("exit 127");
+    try {
+        runSmallVcm(s.script, "pt", 1, 0, s.out, 1);
+        FAIL() << "no exception";
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()), "smallvcm " + s.script.string() + " -a pt: exited with status 127");
+    }
+    const std::string missing = (s.dir / "no-such-binary").string();
+    try {
+        runSmallVcm(missing, "bpt", 1, 0, s.out);
+        FAIL() << "no exception";
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "smallvcm " + missing + " -a bpt: could not be started: No such file or directory");
+    }
+}
