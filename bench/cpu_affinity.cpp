@@ -33,10 +33,12 @@ cpu_set_t firstCpus(int n) {
 }
 
 int availableCpus() {
-    cpu_set_t all;
-    CPU_ZERO(&all);
-    if (sched_getaffinity(0, sizeof all, &all) != 0) return int(sysconf(_SC_NPROCESSORS_ONLN));  // > 1024 CPUs
-    return CPU_COUNT(&all);
+    try {
+        const cpu_set_t all = currentCpus();
+        return CPU_COUNT(&all);
+    } catch (const std::runtime_error&) {  // a mask wider than cpu_set_t (> 1024 CPUs)
+        return int(sysconf(_SC_NPROCESSORS_ONLN));
+    }
 }
 
 void runOn(const cpu_set_t& cpus) {
