@@ -55,7 +55,9 @@ std::string fmt(const char* f, double v) {
     return buf;
 }
 
-// Stops that bring the reference's 95th percentile of luminance down to 0.8 (never brighten).
+#ifdef PATHLAB_HAVE_GUI
+// Stops that bring the reference's 95th percentile of luminance down to 0.8 (never brighten):
+// the equal-time sheet's exposure.
 float autoExposure(const Image& ref) {
     std::vector<float> lum;
     for (int y = 0; y < ref.height; ++y)
@@ -65,6 +67,7 @@ float autoExposure(const Image& ref) {
     std::nth_element(lum.begin(), p95, lum.end());
     return *p95 > 0.8f ? -std::log2(*p95 / 0.8f) : 0.f;
 }
+#endif
 
 // Per configuration and path length k: every technique's error at the end of the budget
 // (mean over the runs), the best marked with '*'.

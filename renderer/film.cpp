@@ -6,7 +6,7 @@
 namespace pl {
 
 Film::Film(int width, int height, const TechniquePlan* plan, bool techniqueImages)
-    : width_(width), height_(height), plan_(plan), techniqueImages_(techniqueImages && plan) {
+    : width_(width), height_(height), techniqueImages_(techniqueImages && plan) {
     const size_t n = size_t(width) * height;
     current_.assign(n * 3, 0.f);
     splat_.assign(n * 3, 0.f);

@@ -105,7 +105,6 @@ public:
 private:
     void foldIteration(size_t begin, size_t end);  // components [begin, end) of this iteration into the sums
     int width_, height_;
-    const TechniquePlan* plan_;
     bool techniqueImages_;
     uint64_t iterations_ = 0;
     template <class T>

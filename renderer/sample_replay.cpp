@@ -3,8 +3,7 @@
 namespace pl {
 
 SampleReplay::SampleReplay(const Scene& scene, const RenderSettings& settings, int threads)
-    : scene_(scene),
-      integrator_(scene, settings),
+    : integrator_(scene, settings),
       arena_(std::make_unique<tbb::task_arena>(threads > 0 ? threads : int(tbb::task_arena::automatic))) {
     if (usesMerging(settings.algorithm)) {  // as ProgressiveRenderer: N_L = one light subpath per pixel
         merging_ = std::make_unique<VertexMerging>(scene, settings, integrator_.plan(),

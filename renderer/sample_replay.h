@@ -23,7 +23,6 @@ public:
     const VertexMerging* merging() const { return merging_.get(); }
 
 private:
-    const Scene& scene_;
     BidirectionalIntegrator integrator_;
     std::unique_ptr<VertexMerging> merging_;
     std::unique_ptr<tbb::task_arena> arena_;

@@ -51,7 +51,9 @@ void checkScene(const std::string& spec, Algorithm a, Covered& cov, int samples 
             EXPECT_LE(relativeError(product, t.unweighted), 1e-5) << what;
             const Rgb expected = t.visible ? t.unweighted * float(t.weight) : Rgb(0.f);
             EXPECT_LE(relativeError(t.weighted, expected), 1e-6) << what;
-            if (t.st.s >= 1 && t.st.t >= 1 && !isBlack(t.unweighted)) EXPECT_GT(t.G, 0.0) << what;
+            if (t.st.s >= 1 && t.st.t >= 1 && !isBlack(t.unweighted)) {
+                EXPECT_GT(t.G, 0.0) << what;
+            }
             EXPECT_EQ(t.pathClass.size(), size_t(t.st.k() + 1)) << what;  // x0 .. xk
             EXPECT_EQ(t.pathClass.front(), 'L') << what;
             EXPECT_EQ(t.pathClass.back(), 'E') << what;

@@ -183,8 +183,9 @@ int checkCase(const Case& c, int paths) {
             EXPECT_NEAR(tr.weightExplicit, definitionWeight(d, tr.st.s, cfg, plan), 1e-9);
             // 3. The recursive weights agree with the explicit ones (full masks); (1,1)'s is the
             // explicit one written out (explicitWeightLengthOne): the same bits, under any mask.
-            if (tr.st.s == 1 && tr.st.t == 1 && tr.weightRecursive >= 0)
+            if (tr.st.s == 1 && tr.st.t == 1 && tr.weightRecursive >= 0) {
                 EXPECT_EQ(tr.weightRecursive, tr.weightExplicit) << c.scene << " " << heuristicName(c.heuristic);
+            }
             if (!tr.visible)
                 EXPECT_EQ(tr.weight, 0.0);
             else if (integ.usesRecursiveMis() && tr.weightRecursive >= 0) {
@@ -207,13 +208,17 @@ int checkCase(const Case& c, int paths) {
                 EXPECT_TRUE(close(d.pE[i], pE[i], 2e-3))
                     << c.scene << " " << techniqueName(tr.st) << " pE[" << i << "] " << d.pE[i] << " vs " << pE[i];
             }
-            if (d.k() >= 2) EXPECT_TRUE(close(d.pDirect0, pDirect0, 2e-3)) << techniqueName(tr.st);
+            if (d.k() >= 2) {
+                EXPECT_TRUE(close(d.pDirect0, pDirect0, 2e-3)) << techniqueName(tr.st);
+            }
             ++densityChecked;
             ++checked;
             if (::testing::Test::HasFailure()) return checked;
         }
     }
-    if (integ.usesRecursiveMis()) EXPECT_GT(checked, paths / 4);
+    if (integ.usesRecursiveMis()) {
+        EXPECT_GT(checked, paths / 4);
+    }
     return densityChecked;
 }
 

@@ -67,8 +67,9 @@ TEST_P(PathFilter, ExpressionAndComplementSumToAll) {
                   what + " technique slot " + std::to_string(s));
     // PT samples a caustic only when an eye path hits the small light through the glass (s = 0):
     // too rare for 4 spp at 32x24, so there the class may be empty.
-    if (algo != Algorithm::PT || std::string(c.expr) != "L S+ D E")
+    if (algo != Algorithm::PT || std::string(c.expr) != "L S+ D E") {
         EXPECT_GT(total(in.image), 0.0) << what << ": the class is empty";
+    }
     EXPECT_GT(total(out.image), 0.0) << what << ": the class is everything";
 }
 

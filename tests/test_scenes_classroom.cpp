@@ -61,7 +61,9 @@ TEST_P(Classroom, LoadsWithoutWarningsAndRendersFiniteSamples) {
             EXPECT_TRUE(std::isfinite(v));
             sum += v;
         }
-        if (a == Algorithm::BPT) EXPECT_GT(sum, 0.0) << "a black image";
+        if (a == Algorithm::BPT) {
+            EXPECT_GT(sum, 0.0) << "a black image";
+        }
     }
 }
 
@@ -82,9 +84,10 @@ TEST_P(Classroom, TechniquePlanFollowsTheSceneContents) {
             else if (s == 1 && t == 1 && e.directionalOnly)
                 why = "directional";
             EXPECT_EQ(i.possible, why.empty()) << e.name << " " << techniqueName(i.st) << ": " << i.reason;
-            if (!why.empty())
+            if (!why.empty()) {
                 EXPECT_NE(i.reason.find(why), std::string::npos)
                     << e.name << " " << techniqueName(i.st) << ": " << i.reason;
+            }
         }
 }
 

@@ -124,7 +124,9 @@ bool cpuHasPackets16() {
 
 void expectSameAnswers(const Scene& sc, uint64_t seed) {
     std::printf("native occlusion packets: %d wide\n", sc.occlusionPacketWidth());
-    if (!std::getenv("PATHLAB_EMBREE_CONFIG")) EXPECT_EQ(sc.occlusionPacketWidth() == 16, cpuHasPackets16());
+    if (!std::getenv("PATHLAB_EMBREE_CONFIG")) {
+        EXPECT_EQ(sc.occlusionPacketWidth() == 16, cpuHasPackets16());
+    }
     for (int width : {16, 8, 1}) {
         if (width > sc.occlusionPacketWidth()) continue;  // trace() would narrow it: the same run as a narrower width
         const Tally t = compare(sc, seed, 200, width);

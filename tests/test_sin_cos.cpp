@@ -41,8 +41,12 @@ TEST(SinCosTurns, FloatsNextToTheQuadrantBoundaries) {
         for (int j = 0; j < 64; ++j) {
             below = std::nextafter(below, -2.f);
             above = std::nextafter(above, 2.f);
-            if (below >= -1.f) EXPECT_LE(errorAt(below), kTolerance) << below;
-            if (above <= 1.f) EXPECT_LE(errorAt(above), kTolerance) << above;
+            if (below >= -1.f) {
+                EXPECT_LE(errorAt(below), kTolerance) << below;
+            }
+            if (above <= 1.f) {
+                EXPECT_LE(errorAt(above), kTolerance) << above;
+            }
         }
         EXPECT_LE(errorAt(u), kTolerance) << u;
     }

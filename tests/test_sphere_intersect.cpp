@@ -80,7 +80,9 @@ TEST(SphereIntersect, FloatPretestNeverRejectsARoot) {
         ASSERT_GT(c.misses, 1000) << s.name;
         // Clear misses are rejected in float (the point of the pre-test) where the sphere is not
         // tiny against its coordinates.
-        if (i < 3) EXPECT_GT(c.rejectedMisses, c.misses * 99 / 100) << s.name;
+        if (i < 3) {
+            EXPECT_GT(c.rejectedMisses, c.misses * 99 / 100) << s.name;
+        }
     }
 }
 
@@ -105,7 +107,9 @@ TEST(SphereIntersect, NearestAndBlocksFollowTheRoots) {
         const bool inRange = roots && ((t0 > tnear && t0 < 1e30) || (t1 > tnear && t1 < 1e30));
         EXPECT_EQ(hit, inRange);
         EXPECT_EQ(sphere::blocks(s, o, d, tnear, 1e30f), inRange);
-        if (hit) EXPECT_EQ(tfar, float(t0 > tnear ? t0 : t1));
+        if (hit) {
+            EXPECT_EQ(tfar, float(t0 > tnear ? t0 : t1));
+        }
         hits += hit;
     });
     EXPECT_GT(hits, 1000);

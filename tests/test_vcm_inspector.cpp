@@ -221,9 +221,10 @@ TEST(VcmInspector, PathFilterAppliesToMerges) {
     const int k5 = plan.mergeSlot(5);
     EXPECT_GT(energy(caustic->film().techniqueImage(k5, Film::TechniqueImage::Weighted)), 0.0);
     for (int slot = 0; slot < plan.slotCount(); ++slot)
-        if (plan.slotTechnique(slot).k() != 5 || !plan.slotTechnique(slot).merge)
+        if (plan.slotTechnique(slot).k() != 5 || !plan.slotTechnique(slot).merge) {
             EXPECT_EQ(energy(caustic->film().techniqueImage(slot, Film::TechniqueImage::Weighted)), 0.0)
                 << techniqueName(plan.slotTechnique(slot));
+        }
     EXPECT_GT(energy(all->film().techniqueImage(plan.mergeSlot(3), Film::TechniqueImage::Weighted)), 0.0);
     const Image a = all->film().image(), c = caustic->film().image(), r = rest->film().image(),
                 o = overlap->film().image();

@@ -83,7 +83,9 @@ int checkAlgorithm(Algorithm a, MisHeuristic h, bool rr, double radiusFactor, in
                     if (j >= 2) {
                         const double lm = merging.weights().mergeDensityLog(d, j, okM);
                         const double lc = techniqueDensityLog(d, j, okC);
-                        if (okM && okC) EXPECT_NEAR(lm - lc, std::log(merging.weights().eta() * d.pL[j]), 1e-6);
+                        if (okM && okC) {
+                            EXPECT_NEAR(lm - lc, std::log(merging.weights().eta() * d.pL[j]), 1e-6);
+                        }
                     }
                     ++paths;
                 }

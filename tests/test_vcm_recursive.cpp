@@ -111,7 +111,9 @@ TEST_P(VcmRecursive, RecursiveWeightsEqualExplicit) {
     const Tally t = run({scene, a, h, rr}, 60);
     EXPECT_EQ(t.mismatches, 0) << scene << " max relative difference " << t.maxRel;
     EXPECT_GT(t.merges, 20) << scene;
-    if (a == Algorithm::VCM) EXPECT_GT(t.connections, 50) << scene;
+    if (a == Algorithm::VCM) {
+        EXPECT_GT(t.connections, 50) << scene;
+    }
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3g", t.maxRel);
     RecordProperty("max_relative_difference", buf);
