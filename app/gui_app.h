@@ -219,6 +219,7 @@ private:
     std::map<std::string, WindowLayout> savedLayout_;  // the user's layout while presenting
     std::string tourField_, newStepTitle_, newStepCaption_;
     bool showCompare_ = false;
+    bool showPixel_ = false;        // the Pixel window (the inspector's "pixel study" button)
     bool showingPrevious_ = false;  // a restart has no samples yet: the render view keeps the last image
     glm::ivec2 pixelField_{-1, -1};
     uint64_t sampleField_ = 0;

@@ -70,17 +70,20 @@ bool PixelWindow::replay(GuiState& st, int index) const {
     return s && inspectContribution(st, *s, index);
 }
 
-void PixelWindow::frame(GuiState& st, const RenderSession& session, viz::Canvas& canvas,
+void PixelWindow::frame(GuiState& st, bool* open, const RenderSession& session, viz::Canvas& canvas,
                         const std::function<void(const std::string&, bool)>& status) {
     // A click in the render view (any change of st.pixel outside this window)
     // picks the pixel to study; this window's own replays, which move st.pixel
     // to a source pixel, are absorbed by lastClicked_ at the end of the frame.
     if (st.pixel != lastClicked_ && st.pixel) target_ = st.pixel;
+    if (!*open) {
+        lastClicked_ = st.pixel;
+        return;
+    }
     ImVec2 d = ImGui::GetIO().DisplaySize;
-    ImGui::SetNextWindowPos(ImVec2(d.x * 0.2f, d.y * 0.6f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(d.x * 0.2f, d.y * 0.6f), ImGuiCond_FirstUseEver);  // over the technique grid
     ImGui::SetNextWindowSize(ImVec2(d.x * 0.5f, d.y * 0.4f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);  // over the technique grid: opened on demand
-    if (ImGui::Begin("Pixel")) {
+    if (ImGui::Begin("Pixel", open)) {
         controls(st, session, status);
         panels(st, canvas, status);
     }

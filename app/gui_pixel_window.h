@@ -29,7 +29,8 @@ public:
     explicit PixelWindow(int threads);
     // One frame of the window (between ImGui::NewFrame and Render). A replay
     // sets st.pixel and st.sample for the inspector; `status` reports.
-    void frame(GuiState& st, const RenderSession& session, viz::Canvas& canvas,
+    // Closed (*open false) it only follows the clicks; its close button clears *open.
+    void frame(GuiState& st, bool* open, const RenderSession& session, viz::Canvas& canvas,
                const std::function<void(const std::string&, bool)>& status);
     // Headless use (tests, screenshots): start for `pixel` and wait.
     bool runAndWait(const RenderSession& session, glm::ivec2 pixel, int samples, bool compare, double timeout);

@@ -85,7 +85,8 @@ void GuiApp::frame() {
     if (panelShown("Techniques")) gridWindow();
     if (panelShown("Path inspector")) inspectorWindow();
     if (!tour_.presenting)
-        pixelWindow_->frame(st_, *session_, *canvas_, [this](const std::string& m, bool e) { status(m, e); });
+        pixelWindow_->frame(st_, &showPixel_, *session_, *canvas_,
+                            [this](const std::string& m, bool e) { status(m, e); });
     if (panelShown("Error vs time")) errorWindow();
     if (!tour_.presenting) {
         largeTechniqueWindow();
@@ -820,6 +821,11 @@ void GuiApp::inspectorControls() {
     }
     ImGui::SameLine();
     if (ImGui::Button("find a sample where it contributes")) findSample(findTechnique_);
+    ImGui::SameLine();
+    if (ImGui::Button("pixel study")) showPixel_ = !showPixel_;
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "the Pixel window: N samples of the clicked pixel, their histogram by technique, the breakdown");
 }
 
 // Step buttons: reveal the sample in the order it was sampled.
