@@ -32,6 +32,12 @@ if(PATHLAB_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -O1 -g)
   add_link_options(-fsanitize=thread)
 endif()
+# An optimised build (Release, no sanitizer): renderer/'s -O3, code generation,
+# profile and link-time optimisation, and the x86-64-v3 choice apply only to it.
+set(PATHLAB_OPTIMISED OFF)
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_TSAN)
+  set(PATHLAB_OPTIMISED ON)
+endif()
 
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
@@ -51,8 +57,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # build turns contraction off, cmake/x86_64_v3.cmake; the image-hash tests
 # run on the optimised code).
 set(PATHLAB_LTO OFF)
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT PATHLAB_SANITIZE
-   AND NOT PATHLAB_TSAN AND NOT PATHLAB_PROFILE_MODE STREQUAL "generate")
+if(PATHLAB_OPTIMISED AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT PATHLAB_PROFILE_MODE STREQUAL "generate")
   set(PATHLAB_LTO ON)
   if(CMAKE_CXX_COMPILER_AR AND CMAKE_CXX_COMPILER_RANLIB)  # gcc-ar: an archive index of the LTO objects
     set(CMAKE_AR "${CMAKE_CXX_COMPILER_AR}")

@@ -17,8 +17,8 @@ endif()
 set(PATHLAB_X86_64_V3_FLAGS "")
 set(v3_flags -march=x86-64-v3 -ffp-contract=off)
 set(why "")
-if(NOT CMAKE_BUILD_TYPE STREQUAL "Release" OR PATHLAB_SANITIZE OR PATHLAB_TSAN)
-  set(why "not an optimised Release build")  # renderer/CMakeLists.txt's condition
+if(NOT PATHLAB_OPTIMISED)  # CMakeLists.txt
+  set(why "not an optimised Release build")
 elseif(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" OR NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   if(PATHLAB_X86_64_V3 STREQUAL "ON")
     message(FATAL_ERROR "PATHLAB_X86_64_V3=ON needs an x86-64 target and GCC or Clang")

@@ -13,7 +13,7 @@ target_compile_definitions(pathlab_renderer PUBLIC GLM_FORCE_XYZW_ONLY)
 # functions need not set errno (nothing here reads it), so sqrt is one
 # instruction with no call behind it, the same values. GCC 12 at -O3 warns
 # falsely inside std::string's operator+ (GCC bug 105329).
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_TSAN)
+if(PATHLAB_OPTIMISED)  # CMakeLists.txt
   target_compile_options(pathlab_renderer PRIVATE -O3 -fno-math-errno)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(pathlab_renderer PRIVATE -Wno-restrict)
@@ -40,7 +40,7 @@ endif()
 # (tests/test_image_hashes). -fprofile-prefix-path names the files relative to
 # the build directory, so the two builds can live in different directories;
 # -fprofile-partial-training: what the training did not run is compiled as without profile.
-if(NOT PATHLAB_PROFILE_MODE STREQUAL "off" AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT PATHLAB_SANITIZE AND NOT PATHLAB_TSAN)
+if(NOT PATHLAB_PROFILE_MODE STREQUAL "off" AND PATHLAB_OPTIMISED)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR PATHLAB_PROFILE_DIR STREQUAL "")
     message(FATAL_ERROR "PATHLAB_PROFILE=${PATHLAB_PROFILE} needs GCC and PATHLAB_PROFILE_DIR")
   endif()
